@@ -1,0 +1,47 @@
+// Cameras and the view of a sky. World frame at the camera: +z is the local
+// zenith, azimuth is measured in the horizontal plane from +x toward +y, and
+// elevation from the horizon upward. The camera stands at `altitude_m` above the
+// ground on the planet's +z axis, so its planet-centred position is
+// (0, 0, bottom_radius + altitude).
+#pragma once
+
+#include <optional>
+
+#include <glm/vec3.hpp>
+
+namespace atmosphere {
+
+enum class CameraModel {
+  kPerspective,  // pinhole: fov_rad is the horizontal field of view
+  kFisheye,      // the all-sky hemisphere, equidistant: zenith at the centre, the
+                 // horizon on the inscribed circle, +x (azimuth 0) up, +y left,
+                 // as a sky camera looking up sees it
+  kEquirect,     // 360 x 180: azimuth yaw - pi .. yaw + pi left to right, zenith
+                 // at the top row, nadir at the bottom
+};
+
+struct Camera {
+  CameraModel model = CameraModel::kFisheye;
+  int width = 512;   // pixels
+  int height = 512;  // pixels
+  double fov_rad = 1.5707963267948966;  // perspective only, (0, pi)
+  double yaw_rad = 0.0;    // azimuth of the view's centre (perspective, equirect)
+  double pitch_rad = 0.0;  // elevation of the view's centre (perspective)
+};
+
+// The unit view direction through image position (x, y) in pixels from the
+// top-left corner (pixel centres at +0.5), or nothing outside a fisheye's circle.
+std::optional<glm::dvec3> view_direction(const Camera& camera, double x, double y);
+
+// A unit direction from its elevation and azimuth (radians).
+glm::dvec3 direction_from_angles(double elevation_rad, double azimuth_rad);
+
+// What is looked at: the camera, where it stands and where the sun is.
+struct SkyView {
+  Camera camera;
+  double altitude_m = 1.0;         // camera altitude above the ground, >= 0
+  double sun_elevation_rad = 0.5;  // above the horizon, [-pi/2, pi/2]
+  double sun_azimuth_rad = 0.0;
+};
+
+}  // namespace atmosphere

@@ -1,0 +1,23 @@
+// A float image in memory: linear sRGB radiance-derived colour (cd m^-2) with an
+// alpha that is 1 where the pixel shows the sky and 0 where the camera has no ray
+// (outside a fisheye's circle). Rows run top to bottom.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+namespace atmosphere {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::vec4> pixels;  // width * height, row-major from the top
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h) {}
+  glm::vec4& at(int x, int y) { return pixels[static_cast<size_t>(y) * width + x]; }
+  const glm::vec4& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
+};
+
+}  // namespace atmosphere

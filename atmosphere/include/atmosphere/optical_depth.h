@@ -1,0 +1,56 @@
+// Optical depth and transmittance in double precision by numerical quadrature.
+// Each medium's optical depth is its coefficient times its column density (the
+// integral of its relative density along the path), so one pass over a path
+// gives the optical depth at every wavelength.
+#pragma once
+
+#include <vector>
+
+#include "atmosphere/params.h"
+
+namespace atmosphere {
+
+// Integral of each medium's relative density along a path, in metres.
+struct ColumnDensity {
+  double rayleigh_m = 0.0;
+  double mie_m = 0.0;
+  double ozone_m = 0.0;
+};
+
+// The coefficients of an atmosphere sampled at a set of wavelengths.
+struct SampledAtmosphere {
+  std::vector<double> wavelengths_nm;
+  std::vector<double> rayleigh_scattering_per_m;  // zero where the medium is absent
+  std::vector<double> mie_scattering_per_m;
+  std::vector<double> mie_extinction_per_m;
+  std::vector<double> ozone_absorption_per_m;
+  std::vector<double> ground_albedo;
+  std::vector<double> solar_irradiance;  // W m^-2 nm^-1
+};
+SampledAtmosphere sample_atmosphere(const AtmosphereParams& params,
+                                    const std::vector<double>& wavelengths_nm);
+
+// Default node count for the quadratures below; the error falls as 1/n^2
+// (tests/test_optical_depth.cpp measures it).
+constexpr int kDefaultPathSamples = 512;
+
+// Column densities along the path from radius r, zenith cosine mu, over
+// [0, length_m]. The nodes are placed by a quadratic map that is densest at the
+// path's lowest point (its perigee, where every profile here is largest), split
+// there so that altitude is monotonic on each part: this keeps grazing rays through
+// the 1.2 km aerosol layer accurate with a few hundred nodes.
+ColumnDensity column_density(const AtmosphereParams& params, double r, double mu,
+                             double length_m, int samples = kDefaultPathSamples);
+// Along the ray from (r, mu) to the top of the atmosphere or the ground, whichever
+// comes first (r <= top).
+ColumnDensity column_density_to_boundary(const AtmosphereParams& params, double r, double mu,
+                                         int samples = kDefaultPathSamples);
+
+// Optical depth at each sampled wavelength for a column density.
+std::vector<double> optical_depth(const SampledAtmosphere& atmosphere,
+                                  const ColumnDensity& column);
+
+// Relative densities of the three media at an altitude.
+ColumnDensity densities_at(const AtmosphereParams& params, double altitude_m);
+
+}  // namespace atmosphere

@@ -1,0 +1,72 @@
+// Atmosphere parameters: a plain struct with SI units, presets, validation and a
+// JSON file format (documented in README.md). Coefficients are per metre at
+// density 1; each medium's density profile scales them with altitude.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "atmosphere/profile.h"
+#include "atmosphere/result.h"
+#include "atmosphere/spectrum.h"
+
+namespace atmosphere {
+
+// Air molecules: scattering only, Rayleigh phase function.
+struct RayleighMedium {
+  SpectrumSpec scattering_per_m;  // m^-1, >= 0
+  DensityProfile density;
+};
+
+enum class MiePhaseModel { kHenyeyGreenstein, kCornetteShanks };
+
+// Aerosols: scattering and absorption (extinction - scattering).
+struct MieMedium {
+  SpectrumSpec scattering_per_m;  // m^-1, >= 0 and <= extinction
+  SpectrumSpec extinction_per_m;  // m^-1, >= 0
+  DensityProfile density;
+  MiePhaseModel phase_model = MiePhaseModel::kHenyeyGreenstein;
+  double g = 0.8;  // asymmetry parameter, |g| < 1
+};
+
+// Ozone: absorption only.
+struct OzoneMedium {
+  SpectrumSpec absorption_per_m;  // m^-1, >= 0
+  DensityProfile density;
+};
+
+struct AtmosphereParams {
+  double bottom_radius_m = 6360e3;  // planet radius, > 0
+  double top_radius_m = 6420e3;     // top of the atmosphere, > bottom_radius_m
+  std::optional<RayleighMedium> rayleigh;  // absent: no such medium
+  std::optional<MieMedium> mie;
+  std::optional<OzoneMedium> ozone;
+  SpectrumSpec ground_albedo = SpectrumSpec::constant(0.0);  // Lambertian, [0, 1]
+  SpectrumSpec solar_irradiance;  // W m^-2 nm^-1 at the top, >= 0; default ASTM G-173
+  double sun_angular_radius_rad = 0.004675;  // (0, pi/2)
+
+  AtmosphereParams();  // an empty atmosphere (no media) around an Earth-sized planet
+};
+
+// Presets. `earth`: Bruneton 2017's clear sky (Rayleigh 8 km, Mie 1.2 km with
+// albedo 0.9 and g 0.8, 300 DU of ozone in a 10-40 km tent, ground albedo 0.1).
+AtmosphereParams earth_preset();
+AtmosphereParams earth_hazy_preset();           // about 10x the aerosols, H = 1.6 km
+AtmosphereParams earth_rayleigh_only_preset();  // earth without aerosols and ozone
+std::vector<std::string> preset_names();        // "earth", "earth-hazy", ...
+Result<AtmosphereParams> preset(std::string_view name);
+
+// Checks every field; the message names each bad field (as its JSON path), its
+// value and the valid range, one per line.
+Status validate(const AtmosphereParams& params);
+
+// JSON: parse (strict: unknown keys and wrong types are errors, malformed text
+// reports line and column), then validate. `source` names the text in messages.
+Result<AtmosphereParams> params_from_json(std::string_view text,
+                                          std::string_view source = "parameters");
+Result<AtmosphereParams> load_params_file(const std::string& path);
+std::string params_to_json(const AtmosphereParams& params);
+
+}  // namespace atmosphere

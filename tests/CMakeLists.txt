@@ -1,0 +1,39 @@
+# One GoogleTest executable per tests/test_*.cpp file (one file per unit under
+# test). Files named test_gpu_*.cpp need an OSMesa context and get the "gpu" label;
+# files named test_cli_*.cpp drive the atmosphere-render tool and get "cli".
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB ATMOSPHERE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB ATMOSPHERE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+
+add_library(atmosphere_test_support STATIC ${ATMOSPHERE_TEST_SUPPORT}
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp)
+target_include_directories(atmosphere_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/atmosphere/src ${PROJECT_SOURCE_DIR})
+target_link_libraries(atmosphere_test_support PUBLIC atmosphere::atmosphere atmosphere::headless
+                                                     GTest::gtest)
+atmosphere_warnings(atmosphere_test_support)
+
+foreach(source ${ATMOSPHERE_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE atmosphere_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ATMOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ATMOSPHERE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    ATMOSPHERE_RENDER_EXE="$<$<TARGET_EXISTS:atmosphere-render>:$<TARGET_FILE:atmosphere-render>>")
+  if(TARGET atmosphere-render)
+    add_dependencies(${name} atmosphere-render)
+  endif()
+  atmosphere_warnings(${name})
+  set(labels "cpu")
+  if(name MATCHES "^test_gpu_")
+    set(labels "gpu")
+  elseif(name MATCHES "^test_cli_")
+    set(labels "cli")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}" TIMEOUT 600)
+endforeach()
+
+add_subdirectory(benchmarks)
