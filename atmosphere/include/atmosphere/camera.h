@@ -16,8 +16,9 @@ enum class CameraModel {
   kFisheye,      // the all-sky hemisphere, equidistant: zenith at the centre, the
                  // horizon on the inscribed circle, +x (azimuth 0) up, +y left,
                  // as a sky camera looking up sees it
-  kEquirect,     // 360 x 180: azimuth yaw - pi .. yaw + pi left to right, zenith
-                 // at the top row, nadir at the bottom
+  kEquirect,     // 360 x 180 seen from inside: azimuth yaw + pi at the left edge
+                 // down to yaw - pi at the right (yaw in the centre, +y left of
+                 // +x as when standing), zenith at the top row, nadir at the bottom
 };
 
 struct Camera {
