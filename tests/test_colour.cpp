@@ -1,6 +1,8 @@
 // Colour conversion: spectrum -> XYZ -> linear sRGB, tone map and encoding.
 #include "atmosphere/colour.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "atmosphere/spectral_data.h"

@@ -48,10 +48,14 @@ TEST(Geometry, TangentRayGrazesTheGround) {
   const double mu_tangent = -std::sqrt((r - kBottom) * (r + kBottom)) / r;
   EXPECT_TRUE(ray_meets_ground(r, mu_tangent - 1e-6, kBottom));
   EXPECT_FALSE(ray_meets_ground(r, mu_tangent + 1e-6, kBottom));
-  // The tangent distance is sqrt(r^2 - R^2) and the path continues to the top.
-  const auto hit = intersect_sphere(r, mu_tangent - 1e-9, kBottom);
+  // Just past the tangent the near root moves fast (as the square root of the
+  // excess); compare with the naive quadratic in long double.
+  const double mu = mu_tangent - 1e-9;
+  const auto hit = intersect_sphere(r, mu, kBottom);
   ASSERT_TRUE(hit.has_value());
-  EXPECT_NEAR(hit->near_m, std::sqrt((r - kBottom) * (r + kBottom)), 50.0);
+  const long double lr = r, lmu = mu, lR = kBottom;
+  const long double naive = -lr * lmu - std::sqrt(lr * lr * lmu * lmu - (lr * lr - lR * lR));
+  EXPECT_NEAR(hit->near_m, static_cast<double>(naive), 1e-3);
 }
 
 TEST(Geometry, CameraInsideAboveAndFarOutside) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "atmosphere/geometry.h"
+#include "atmosphere/units.h"
 #include "support/quadrature_bounds.h"
 
 namespace atmosphere {

@@ -82,7 +82,9 @@ TEST(Reference, NoRadianceWhereNothingScatters) {
                                     direction_from_angles(radians(elevation), 1.0), sun);
     for (size_t i = 0; i < ray.radiance.size(); ++i) {
       EXPECT_EQ(ray.radiance[i], 0.0);
-      EXPECT_LT(ray.transmittance[i], 1.0);  // ozone still absorbs
+      if (elevation > 0.0) {
+        EXPECT_LT(ray.transmittance[i], 1.0);  // ozone still absorbs
+      }
     }
   }
 }

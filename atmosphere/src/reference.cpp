@@ -77,15 +77,19 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
     counters.view += nodes.size();
     const double rayleigh_phase_value = rayleigh_phase(nu);
     const double mie_phase_value = params.mie ? mie_phase(*params.mie, nu) : 0.0;
-    ColumnDensity to_camera;  // column density from the camera to the current node
+    ColumnDensity to_camera;       // column density from the camera to the current node
+    double interval_start = segment->start_m;  // where the node's own interval begins
     for (const auto& node : nodes) {
       const glm::dvec3 x = position + node.t_m * dir;
       const ColumnDensity d = densities_at(params, glm::length(x) - params.bottom_radius_m);
-      // Midpoint of this node's own interval: half of it lies between the camera
-      // side and the node.
-      const ColumnDensity at_node{to_camera.rayleigh_m + 0.5 * d.rayleigh_m * node.weight_m,
-                                  to_camera.mie_m + 0.5 * d.mie_m * node.weight_m,
-                                  to_camera.ozone_m + 0.5 * d.ozone_m * node.weight_m};
+      // The nodes' intervals tile the segment in order; the column up to the node
+      // itself adds the part of its own interval before it (exact for constant
+      // density, second order otherwise).
+      const double before_node = node.t_m - interval_start;
+      const ColumnDensity at_node{to_camera.rayleigh_m + d.rayleigh_m * before_node,
+                                  to_camera.mie_m + d.mie_m * before_node,
+                                  to_camera.ozone_m + d.ozone_m * before_node};
+      interval_start += node.weight_m;
       to_camera.rayleigh_m += d.rayleigh_m * node.weight_m;
       to_camera.mie_m += d.mie_m * node.weight_m;
       to_camera.ozone_m += d.ozone_m * node.weight_m;

@@ -26,7 +26,7 @@ double luminance_of_linear_srgb(const glm::dvec3& rgb);
 
 // Tone map for display: 1 - exp(-exposure * x) per channel (exposure in
 // cd^-1 m^2). It is monotonic, maps 0 to 0 and saturates smoothly toward 1.
-constexpr double kDefaultExposure = 1.0e-4;
+constexpr double kDefaultExposure = 4.0e-4;
 glm::dvec3 tone_map(const glm::dvec3& linear_srgb, double exposure);
 // The sRGB transfer function (linear [0,1] -> encoded [0,1]) and 8-bit rounding.
 double srgb_encode(double linear);
