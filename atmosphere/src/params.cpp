@@ -1,0 +1,373 @@
+// Atmosphere parameters: the default constructor, the presets and validate().
+//
+// The presets follow Bruneton 2017 ("precomputed_atmospheric_scattering", its
+// demo's clear-sky Earth): every coefficient is per metre at relative density 1
+// and every length is in metres.
+#include "atmosphere/params.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "atmosphere/spectral_data.h"
+#include "atmosphere/units.h"
+
+namespace atmosphere {
+
+AtmosphereParams::AtmosphereParams() : solar_irradiance(astm_g173_solar_irradiance()) {}
+
+namespace {
+
+// --- Preset values -------------------------------------------------------------
+
+// Rayleigh scattering of air at sea level: 1.24062e-6 m^-1 at 1 um, falling as
+// lambda^-4 (5.802e-6, 13.558e-6 and 33.1e-6 m^-1 at 680, 550 and 440 nm).
+constexpr double kRayleighAt1umPerM = 1.24062e-6;  // m^-1
+constexpr double kRayleighAtNm = 1000.0;           // nm
+constexpr double kRayleighExponent = 4.0;
+constexpr double kRayleighScaleHeightM = 8000.0;  // m
+
+// Aerosols: an optical depth of 5.328e-3 over a 1200 m scale height gives an
+// extinction of 5.328e-3 / 1200 m = 4.44e-6 m^-1 at the ground, the same at every
+// wavelength (Angstrom exponent 0), with a single-scattering albedo of 0.9.
+constexpr double kMieExtinctionPerM = 4.44e-6;   // m^-1
+constexpr double kMieScatteringPerM = 3.996e-6;  // m^-1, 0.9 * extinction
+constexpr double kMieScaleHeightM = 1200.0;      // m
+constexpr double kMieG = 0.8;                    // Henyey-Greenstein asymmetry
+
+// Hazy aerosols: ten times the clear-sky coefficients (a visibility of a few km
+// instead of tens), mixed higher (scale height 1.6 km). Denser, more humid and
+// more polluted continental aerosol has slightly smaller particles on average and
+// a smaller asymmetry parameter, around 0.7 at 550 nm (OPAC's continental models
+// give g of about 0.70 at moderate humidity); 0.7 also spreads the glow around the
+// sun wider, as a hazy sky shows.
+constexpr double kHazyMieFactor = 10.0;
+constexpr double kHazyMieScaleHeightM = 1600.0;  // m
+constexpr double kHazyMieG = 0.7;
+
+// Ozone: a 300 Dobson unit column in a tent from 10 to 40 km peaking at 25 km.
+// The tent's integral over altitude is its half width, so the peak number density
+// is the column divided by the half width (molecules m^-3); the absorption
+// coefficient at density 1 is that times the cross section (m^2 per molecule).
+constexpr double kOzoneColumnDu = 300.0;           // Dobson units
+constexpr double kOzoneCenterM = 25000.0;          // m
+constexpr double kOzoneHalfWidthM = 15000.0;       // m
+constexpr double kGroundAlbedo = 0.1;              // Lambertian
+constexpr double kSunAngularRadiusRad = 0.004675;  // rad
+
+AtmosphereParams earth_without_media() {
+  AtmosphereParams p;
+  p.bottom_radius_m = 6360e3;
+  p.top_radius_m = 6420e3;
+  p.ground_albedo = SpectrumSpec::constant(kGroundAlbedo);
+  p.sun_angular_radius_rad = kSunAngularRadiusRad;
+  return p;
+}
+
+RayleighMedium earth_rayleigh() {
+  RayleighMedium r;
+  r.scattering_per_m =
+      SpectrumSpec::power_law(kRayleighAt1umPerM, kRayleighAtNm, kRayleighExponent);
+  r.density = DensityProfile::exponential(kRayleighScaleHeightM);
+  return r;
+}
+
+OzoneMedium earth_ozone() {
+  OzoneMedium o;
+  const double peak_number_density = kOzoneColumnDu * kDobsonUnitPerM2 / kOzoneHalfWidthM;  // m^-3
+  o.absorption_per_m = ozone_cross_section_m2().scaled(peak_number_density);
+  o.density = DensityProfile::tent(kOzoneCenterM, kOzoneHalfWidthM);
+  return o;
+}
+
+MieMedium mie(double factor, double scale_height_m, double g) {
+  MieMedium m;
+  m.scattering_per_m = SpectrumSpec::constant(kMieScatteringPerM * factor);
+  m.extinction_per_m = SpectrumSpec::constant(kMieExtinctionPerM * factor);
+  m.density = DensityProfile::exponential(scale_height_m);
+  m.phase_model = MiePhaseModel::kHenyeyGreenstein;
+  m.g = g;
+  return m;
+}
+
+// --- Validation ----------------------------------------------------------------
+
+// The shortest text that reads back as the same double ("nan", "inf" included):
+// fixed notation for everyday magnitudes (6360000, 0.004675), scientific for the
+// very small or large (4.44e-06).
+std::string number(double v) {
+  char buffer[400];
+  const double magnitude = std::abs(v);
+  const bool scientific = std::isfinite(v) && v != 0.0 && (magnitude < 1e-4 || magnitude >= 1e15);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof(buffer), v,
+                    scientific ? std::chars_format::scientific : std::chars_format::fixed);
+  return std::string(buffer, result.ptr);
+}
+
+// An interval of valid values, with the text that describes it.
+struct Range {
+  double lo;
+  bool lo_closed;
+  double hi;
+  bool hi_closed;
+  std::string text;  // e.g. "(0, inf) m"
+
+  bool contains(double v) const {
+    const bool above = lo_closed ? v >= lo : v > lo;
+    const bool below = hi_closed ? v <= hi : v < hi;
+    return above && below;
+  }
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Range positive(const std::string& unit) { return {0.0, false, kInf, false, "(0, inf) " + unit}; }
+Range non_negative(const std::string& unit) { return {0.0, true, kInf, false, "[0, inf) " + unit}; }
+Range any_finite(const std::string& unit) {
+  return {-kInf, false, kInf, false, "any finite number, " + unit};
+}
+
+class Problems {
+ public:
+  void add(std::string line) { lines_.push_back(std::move(line)); }
+
+  // Reports `path = value` when it is not finite or outside `range`; true if fine.
+  bool number_in(const std::string& path, double v, const Range& range) {
+    if (!std::isfinite(v)) {
+      add(path + " = " + number(v) + ": not a finite number; valid range: " + range.text);
+      return false;
+    }
+    if (!range.contains(v)) {
+      add(path + " = " + number(v) + ": out of range; valid range: " + range.text);
+      return false;
+    }
+    return true;
+  }
+
+  bool empty() const { return lines_.empty(); }
+  Status status() const {
+    if (lines_.empty()) return Status::ok_status();
+    std::string message;
+    for (const auto& line : lines_) {
+      if (!message.empty()) message += '\n';
+      message += line;
+    }
+    return Error{message};
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+// Checks a spectrum whose values must lie in `range` (at every wavelength of the
+// 360-830 nm range for a power law). Returns whether it is valid, so that it can
+// be evaluated.
+bool check_spectrum(Problems& problems, const std::string& path, const SpectrumSpec& spec,
+                    const Range& range) {
+  switch (spec.kind) {
+    case SpectrumSpec::Kind::kConstant:
+      return problems.number_in(path, spec.value, range);
+
+    case SpectrumSpec::Kind::kPowerLaw: {
+      // value * (lambda / at_nm)^-exponent has the sign of `value` everywhere, so
+      // the lower bound (0 or -inf here) holds everywhere if it holds for `value`.
+      Range lower = range;
+      lower.hi = kInf;
+      lower.hi_closed = false;
+      bool ok = problems.number_in(path + ".value", spec.value, lower);
+      ok = problems.number_in(path + ".at_nm", spec.at_nm, positive("nm")) && ok;
+      ok = problems.number_in(path + ".angstrom_exponent", spec.exponent, any_finite("unitless")) &&
+           ok;
+      if (ok && std::isfinite(range.hi)) {
+        // A power law is monotonic, so its extremes over the range are at the ends.
+        for (double lambda : {kMinWavelengthNm, kMaxWavelengthNm}) {
+          const double v = spec.at(lambda);
+          if (!range.contains(v)) {
+            problems.add(path + " = " + number(v) + " at " + number(lambda) +
+                         " nm (power law): out of range; valid range: " + range.text +
+                         " at every wavelength in 360-830 nm");
+            ok = false;
+            break;
+          }
+        }
+      }
+      return ok;
+    }
+
+    case SpectrumSpec::Kind::kTable: {
+      bool ok = true;
+      if (spec.nm.empty() && spec.values.empty()) {
+        problems.add(path + ": empty table (nm and value have 0 entries); valid: at least 1 entry");
+        return false;
+      }
+      if (spec.nm.size() != spec.values.size()) {
+        problems.add(path + ": nm has " + std::to_string(spec.nm.size()) +
+                     " entries but value has " + std::to_string(spec.values.size()) +
+                     "; valid: the same number of entries, at least 1");
+        ok = false;
+      }
+      for (size_t i = 0; i < spec.nm.size(); ++i) {
+        const std::string item = path + ".nm[" + std::to_string(i) + "]";
+        if (!problems.number_in(item, spec.nm[i], positive("nm"))) {
+          ok = false;
+        } else if (i > 0 && std::isfinite(spec.nm[i - 1]) && spec.nm[i] <= spec.nm[i - 1]) {
+          const bool duplicate = spec.nm[i] == spec.nm[i - 1];
+          problems.add(item + " = " + number(spec.nm[i]) +
+                       (duplicate ? ": duplicate wavelength" : ": unsorted") + " (nm[" +
+                       std::to_string(i - 1) + "] = " + number(spec.nm[i - 1]) +
+                       "); valid: strictly increasing wavelengths, > " + number(spec.nm[i - 1]) +
+                       " nm");
+          ok = false;
+        }
+      }
+      for (size_t i = 0; i < spec.values.size(); ++i) {
+        ok =
+            problems.number_in(path + ".value[" + std::to_string(i) + "]", spec.values[i], range) &&
+            ok;
+      }
+      return ok;
+    }
+  }
+  problems.add(path + ": unknown spectrum kind " + std::to_string(static_cast<int>(spec.kind)) +
+               "; valid: a constant, a power law or a table");
+  return false;
+}
+
+void check_profile(Problems& problems, const std::string& path, const DensityProfile& profile) {
+  switch (profile.type) {
+    case DensityProfile::Type::kExponential:
+      problems.number_in(path + ".scale_height_m", profile.scale_height_m, positive("m"));
+      return;
+    case DensityProfile::Type::kTent:
+      problems.number_in(path + ".center_m", profile.center_m, any_finite("m"));
+      problems.number_in(path + ".half_width_m", profile.half_width_m, positive("m"));
+      return;
+    case DensityProfile::Type::kConstant:
+      return;
+  }
+  problems.add(path + ".type = " + std::to_string(static_cast<int>(profile.type)) +
+               ": unknown profile type; valid: exponential, tent, constant");
+}
+
+// The wavelengths at which two valid spectra are compared: a 1 nm grid over
+// 360-830 nm plus every table node inside that range. Between the nodes of the
+// union, two tables or a table and a constant differ linearly, so their difference
+// is extreme at the nodes; the 1 nm grid covers power laws.
+std::vector<double> comparison_wavelengths(const SpectrumSpec& a, const SpectrumSpec& b) {
+  std::set<double> nm;
+  for (double lambda = kMinWavelengthNm; lambda <= kMaxWavelengthNm; lambda += 1.0)
+    nm.insert(lambda);
+  nm.insert(kMaxWavelengthNm);
+  for (const SpectrumSpec* spec : {&a, &b}) {
+    if (spec->kind != SpectrumSpec::Kind::kTable) continue;
+    for (double lambda : spec->nm) {
+      if (lambda >= kMinWavelengthNm && lambda <= kMaxWavelengthNm) nm.insert(lambda);
+    }
+  }
+  return {nm.begin(), nm.end()};
+}
+
+}  // namespace
+
+AtmosphereParams earth_preset() {
+  AtmosphereParams p = earth_without_media();
+  p.rayleigh = earth_rayleigh();
+  p.mie = mie(1.0, kMieScaleHeightM, kMieG);
+  p.ozone = earth_ozone();
+  return p;
+}
+
+AtmosphereParams earth_hazy_preset() {
+  AtmosphereParams p = earth_preset();
+  p.mie = mie(kHazyMieFactor, kHazyMieScaleHeightM, kHazyMieG);
+  return p;
+}
+
+AtmosphereParams earth_rayleigh_only_preset() {
+  AtmosphereParams p = earth_without_media();
+  p.rayleigh = earth_rayleigh();
+  return p;
+}
+
+std::vector<std::string> preset_names() { return {"earth", "earth-hazy", "earth-rayleigh-only"}; }
+
+Result<AtmosphereParams> preset(std::string_view name) {
+  if (name == "earth") return earth_preset();
+  if (name == "earth-hazy") return earth_hazy_preset();
+  if (name == "earth-rayleigh-only") return earth_rayleigh_only_preset();
+  std::string valid;
+  for (const auto& n : preset_names()) valid += (valid.empty() ? "" : ", ") + n;
+  return Error{"unknown preset \"" + std::string(name) + "\"; valid presets: " + valid};
+}
+
+Status validate(const AtmosphereParams& params) {
+  Problems problems;
+
+  const bool bottom_ok =
+      problems.number_in("bottom_radius_m", params.bottom_radius_m, positive("m"));
+  if (bottom_ok) {
+    problems.number_in("top_radius_m", params.top_radius_m,
+                       {params.bottom_radius_m, false, kInf, false,
+                        "(bottom_radius_m = " + number(params.bottom_radius_m) + ", inf) m"});
+  } else {
+    problems.number_in("top_radius_m", params.top_radius_m,
+                       {0.0, false, kInf, false, "(bottom_radius_m, inf) m"});
+  }
+
+  if (params.rayleigh) {
+    check_spectrum(problems, "rayleigh.scattering_per_m", params.rayleigh->scattering_per_m,
+                   non_negative("m^-1"));
+    check_profile(problems, "rayleigh.density", params.rayleigh->density);
+  }
+
+  if (params.mie) {
+    const MieMedium& m = *params.mie;
+    const bool scattering_ok =
+        check_spectrum(problems, "mie.scattering_per_m", m.scattering_per_m, non_negative("m^-1"));
+    const bool extinction_ok =
+        check_spectrum(problems, "mie.extinction_per_m", m.extinction_per_m, non_negative("m^-1"));
+    if (scattering_ok && extinction_ok) {
+      // Scattering is part of extinction (absorption = extinction - scattering >= 0).
+      // A relative slack of 1e-12 lets equal spectra written differently pass.
+      for (double lambda : comparison_wavelengths(m.scattering_per_m, m.extinction_per_m)) {
+        const double s = m.scattering_per_m.at(lambda);
+        const double e = m.extinction_per_m.at(lambda);
+        if (s > e * (1.0 + 1e-12)) {
+          problems.add("mie.scattering_per_m = " + number(s) + " at " + number(lambda) +
+                       " nm: above mie.extinction_per_m = " + number(e) +
+                       "; valid range: [0, mie.extinction_per_m] m^-1 at every wavelength in "
+                       "360-830 nm (single-scattering albedo <= 1)");
+          break;
+        }
+      }
+    }
+    check_profile(problems, "mie.density", m.density);
+    if (m.phase_model != MiePhaseModel::kHenyeyGreenstein &&
+        m.phase_model != MiePhaseModel::kCornetteShanks) {
+      problems.add("mie.phase.model = " + std::to_string(static_cast<int>(m.phase_model)) +
+                   ": unknown phase model; valid: henyey-greenstein, cornette-shanks");
+    }
+    problems.number_in("mie.phase.g", m.g, {-1.0, false, 1.0, false, "(-1, 1)"});
+  }
+
+  if (params.ozone) {
+    check_spectrum(problems, "ozone.absorption_per_m", params.ozone->absorption_per_m,
+                   non_negative("m^-1"));
+    check_profile(problems, "ozone.density", params.ozone->density);
+  }
+
+  check_spectrum(problems, "ground_albedo", params.ground_albedo, {0.0, true, 1.0, true, "[0, 1]"});
+  check_spectrum(problems, "solar_irradiance", params.solar_irradiance,
+                 non_negative("W m^-2 nm^-1"));
+  problems.number_in("sun_angular_radius_rad", params.sun_angular_radius_rad,
+                     {0.0, false, kPi / 2.0, false, "(0, pi/2) rad"});
+
+  return problems.status();
+}
+
+}  // namespace atmosphere

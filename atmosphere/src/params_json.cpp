@@ -1,0 +1,650 @@
+// The JSON file format of AtmosphereParams (docs/parameters.md describes it).
+//
+// Reading is strict and reports every problem it finds, one per line, each
+// prefixed by the source's name: malformed text (with line and column), duplicate
+// keys, unknown keys (with the valid keys and a suggestion for a typo), values of
+// the wrong JSON type and missing required keys. Only a structurally correct file
+// is converted to AtmosphereParams and then checked by validate(). nlohmann's
+// exceptions are caught here and never leave the library.
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "atmosphere/params.h"
+
+namespace atmosphere {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// --- Reading -------------------------------------------------------------------
+
+std::string child_path(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+std::string display_path(const std::string& path) { return path.empty() ? "the top level" : path; }
+
+// "a string (\"8000\")": the JSON type of a value and a short excerpt of it.
+std::string describe_found(const Json& j) {
+  std::string article;
+  switch (j.type()) {
+    case Json::value_t::object:
+      article = "an object";
+      break;
+    case Json::value_t::array:
+      article = "an array";
+      break;
+    case Json::value_t::string:
+      article = "a string";
+      break;
+    case Json::value_t::boolean:
+      article = "a boolean";
+      break;
+    case Json::value_t::null:
+      return "null";
+    default:
+      article = "a number";
+      break;
+  }
+  std::string text = j.dump();
+  constexpr size_t kMaxExcerpt = 40;
+  if (text.size() > kMaxExcerpt) text = text.substr(0, kMaxExcerpt) + "...";
+  return article + " (" + text + ")";
+}
+
+// Edit distance, for "did you mean" suggestions.
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "\"" : ", \"") + n + "\"";
+  return out;
+}
+
+class Reader {
+ public:
+  void error(const std::string& path, const std::string& what) {
+    errors_.push_back(display_path(path) + ": " + what);
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+  bool failed() const { return !errors_.empty(); }
+
+  bool expect_object(const Json& j, const std::string& path) {
+    if (j.is_object()) return true;
+    error(path, "expected an object, found " + describe_found(j));
+    return false;
+  }
+
+  // Reports every key of `object` that is not in `valid`; `what` names the kind
+  // of object in the message (e.g. "an exponential profile").
+  void check_keys(const Json& object, const std::string& path,
+                  const std::vector<std::string>& valid, const std::string& what) {
+    for (const auto& item : object.items()) {
+      const std::string& key = item.key();
+      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+      std::string suggestion;
+      // Suggest the closest valid key within 2 edits, or a quarter of the length
+      // for long keys (a missing "_rad" suffix).
+      size_t best = std::max<size_t>(2, key.size() / 4) + 1;
+      for (const auto& v : valid) {
+        const size_t d = edit_distance(key, v);
+        if (d < best) {
+          best = d;
+          suggestion = v;
+        }
+      }
+      std::string message = "unknown key \"" + key + "\"";
+      if (!suggestion.empty()) message += " (did you mean \"" + suggestion + "\"?)";
+      message += "; valid keys in " + display_path(path) + (what.empty() ? "" : " (" + what + ")") +
+                 ": " + quoted_list(valid);
+      error(child_path(path, key), message);
+    }
+  }
+
+  // The value of `key` in `object`, or null (and an error if it is required).
+  const Json* find(const Json& object, const std::string& path, const std::string& key,
+                   bool required, const std::string& what = {}) {
+    const auto it = object.find(key);
+    if (it != object.end()) return &*it;
+    if (required) {
+      error(child_path(path, key),
+            "missing required key" + (what.empty() ? std::string() : " (" + what + " needs it)"));
+    }
+    return nullptr;
+  }
+
+  bool number(const Json& j, const std::string& path, double* out) {
+    if (!j.is_number()) {
+      error(path, "expected a number, found " + describe_found(j));
+      return false;
+    }
+    *out = j.get<double>();
+    return true;
+  }
+
+  bool number_key(const Json& object, const std::string& path, const std::string& key,
+                  bool required, double* out, const std::string& what = {}) {
+    const Json* j = find(object, path, key, required, what);
+    return j != nullptr && number(*j, child_path(path, key), out);
+  }
+
+  bool string_key(const Json& object, const std::string& path, const std::string& key,
+                  bool required, std::string* out, const std::string& what = {}) {
+    const Json* j = find(object, path, key, required, what);
+    if (j == nullptr) return false;
+    if (!j->is_string()) {
+      error(child_path(path, key), "expected a string, found " + describe_found(*j));
+      return false;
+    }
+    *out = j->get<std::string>();
+    return true;
+  }
+
+  bool number_array(const Json& j, const std::string& path, std::vector<double>* out) {
+    if (!j.is_array()) {
+      error(path, "expected an array of numbers, found " + describe_found(j));
+      return false;
+    }
+    bool ok = true;
+    out->clear();
+    for (size_t i = 0; i < j.size(); ++i) {
+      double v = 0.0;
+      ok = number(j[i], path + "[" + std::to_string(i) + "]", &v) && ok;
+      out->push_back(v);
+    }
+    return ok;
+  }
+
+  // SPEC: a number, {"at_nm", "value", "angstrom_exponent"} or {"nm", "value"}.
+  // Empty or mismatched tables are left to validate(), which names them the same.
+  bool spectrum(const Json& j, const std::string& path, SpectrumSpec* out) {
+    if (j.is_number()) {
+      *out = SpectrumSpec::constant(j.get<double>());
+      return true;
+    }
+    if (!j.is_object()) {
+      error(path,
+            "expected a spectrum: a number, {\"at_nm\", \"value\", \"angstrom_exponent\"} or "
+            "{\"nm\", \"value\"}; found " +
+                describe_found(j));
+      return false;
+    }
+    const size_t errors_before = errors_.size();
+    if (j.contains("nm")) {
+      check_keys(j, path, {"nm", "value"}, "a table spectrum");
+      std::vector<double> nm, values;
+      const Json* nm_json = find(j, path, "nm", true, "a table spectrum");
+      const Json* value_json = find(j, path, "value", true, "a table spectrum");
+      if (nm_json != nullptr) number_array(*nm_json, child_path(path, "nm"), &nm);
+      if (value_json != nullptr) number_array(*value_json, child_path(path, "value"), &values);
+      *out = SpectrumSpec::table(std::move(nm), std::move(values));
+    } else {
+      check_keys(j, path, {"at_nm", "value", "angstrom_exponent", "nm"},
+                 "a power law {\"at_nm\", \"value\", \"angstrom_exponent\"} or a table "
+                 "{\"nm\", \"value\"}");
+      double at_nm = 0.0, value = 0.0, exponent = 0.0;
+      const std::string what = "a power-law spectrum";
+      number_key(j, path, "at_nm", true, &at_nm, what);
+      number_key(j, path, "value", true, &value, what);
+      number_key(j, path, "angstrom_exponent", true, &exponent, what);
+      *out = SpectrumSpec::power_law(value, at_nm, exponent);
+    }
+    return errors_.size() == errors_before;
+  }
+
+  // PROFILE: {"type": "exponential", "scale_height_m"}, {"type": "tent",
+  // "center_m", "half_width_m"} or {"type": "constant"}.
+  bool profile(const Json& j, const std::string& path, DensityProfile* out) {
+    if (!expect_object(j, path)) return false;
+    const size_t errors_before = errors_.size();
+    std::string type;
+    if (!string_key(j, path, "type", true, &type, "a density profile")) {
+      check_keys(j, path, {"type", "scale_height_m", "center_m", "half_width_m"},
+                 "a density profile");
+      return false;
+    }
+    if (type == "exponential") {
+      check_keys(j, path, {"type", "scale_height_m"}, "an exponential profile");
+      double h = 0.0;
+      number_key(j, path, "scale_height_m", true, &h, "an exponential profile");
+      *out = DensityProfile::exponential(h);
+    } else if (type == "tent") {
+      check_keys(j, path, {"type", "center_m", "half_width_m"}, "a tent profile");
+      double center = 0.0, half_width = 0.0;
+      number_key(j, path, "center_m", true, &center, "a tent profile");
+      number_key(j, path, "half_width_m", true, &half_width, "a tent profile");
+      *out = DensityProfile::tent(center, half_width);
+    } else if (type == "constant") {
+      check_keys(j, path, {"type"}, "a constant profile");
+      *out = DensityProfile::constant();
+    } else {
+      error(child_path(path, "type"),
+            "unknown profile type \"" + type +
+                "\"; valid types: \"exponential\", \"tent\", \"constant\"");
+    }
+    return errors_.size() == errors_before;
+  }
+
+  void rayleigh(const Json& j, const std::string& path, AtmosphereParams* params) {
+    if (!expect_object(j, path)) return;
+    check_keys(j, path, {"scattering_per_m", "density"}, "the Rayleigh medium");
+    RayleighMedium medium;
+    if (const Json* s = find(j, path, "scattering_per_m", true)) {
+      spectrum(*s, child_path(path, "scattering_per_m"), &medium.scattering_per_m);
+    }
+    if (const Json* d = find(j, path, "density", true)) {
+      profile(*d, child_path(path, "density"), &medium.density);
+    }
+    params->rayleigh = std::move(medium);
+  }
+
+  void mie(const Json& j, const std::string& path, AtmosphereParams* params) {
+    if (!expect_object(j, path)) return;
+    check_keys(j, path, {"scattering_per_m", "extinction_per_m", "density", "phase"},
+               "the Mie medium");
+    MieMedium medium;
+    if (const Json* s = find(j, path, "scattering_per_m", true)) {
+      spectrum(*s, child_path(path, "scattering_per_m"), &medium.scattering_per_m);
+    }
+    if (const Json* e = find(j, path, "extinction_per_m", true)) {
+      spectrum(*e, child_path(path, "extinction_per_m"), &medium.extinction_per_m);
+    }
+    if (const Json* d = find(j, path, "density", true)) {
+      profile(*d, child_path(path, "density"), &medium.density);
+    }
+    if (const Json* phase = find(j, path, "phase", true)) {
+      const std::string phase_path = child_path(path, "phase");
+      if (expect_object(*phase, phase_path)) {
+        check_keys(*phase, phase_path, {"model", "g"}, "the Mie phase function");
+        std::string model = "henyey-greenstein";
+        string_key(*phase, phase_path, "model", false, &model);
+        if (model == "henyey-greenstein") {
+          medium.phase_model = MiePhaseModel::kHenyeyGreenstein;
+        } else if (model == "cornette-shanks") {
+          medium.phase_model = MiePhaseModel::kCornetteShanks;
+        } else {
+          error(child_path(phase_path, "model"),
+                "unknown phase model \"" + model +
+                    "\"; valid models: \"henyey-greenstein\", \"cornette-shanks\"");
+        }
+        number_key(*phase, phase_path, "g", true, &medium.g, "the Mie phase function");
+      }
+    }
+    params->mie = std::move(medium);
+  }
+
+  void ozone(const Json& j, const std::string& path, AtmosphereParams* params) {
+    if (!expect_object(j, path)) return;
+    check_keys(j, path, {"absorption_per_m", "density"}, "the ozone medium");
+    OzoneMedium medium;
+    if (const Json* a = find(j, path, "absorption_per_m", true)) {
+      spectrum(*a, child_path(path, "absorption_per_m"), &medium.absorption_per_m);
+    }
+    if (const Json* d = find(j, path, "density", true)) {
+      profile(*d, child_path(path, "density"), &medium.density);
+    }
+    params->ozone = std::move(medium);
+  }
+
+  // The whole document. Required: bottom_radius_m, top_radius_m. Optional:
+  // rayleigh, mie, ozone (absent: no such medium), ground_albedo (0),
+  // solar_irradiance (ASTM G-173), sun_angular_radius_rad (0.004675 rad).
+  void document(const Json& j, AtmosphereParams* params) {
+    if (!expect_object(j, "")) return;
+    check_keys(j, "",
+               {"bottom_radius_m", "top_radius_m", "rayleigh", "mie", "ozone", "ground_albedo",
+                "solar_irradiance", "sun_angular_radius_rad"},
+               "the atmosphere parameters");
+    number_key(j, "", "bottom_radius_m", true, &params->bottom_radius_m);
+    number_key(j, "", "top_radius_m", true, &params->top_radius_m);
+    if (const Json* r = find(j, "", "rayleigh", false)) rayleigh(*r, "rayleigh", params);
+    if (const Json* m = find(j, "", "mie", false)) mie(*m, "mie", params);
+    if (const Json* o = find(j, "", "ozone", false)) ozone(*o, "ozone", params);
+    if (const Json* a = find(j, "", "ground_albedo", false)) {
+      spectrum(*a, "ground_albedo", &params->ground_albedo);
+    }
+    if (const Json* s = find(j, "", "solar_irradiance", false)) {
+      spectrum(*s, "solar_irradiance", &params->solar_irradiance);
+    }
+    number_key(j, "", "sun_angular_radius_rad", false, &params->sun_angular_radius_rad);
+  }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+// Finds duplicate keys while nlohmann parses (it would keep the last silently),
+// tracking the path of the container being parsed.
+class DuplicateKeyFinder {
+ public:
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        stack_.push_back({true, {}, {}, 0});
+        break;
+      case Json::parse_event_t::array_start:
+        stack_.push_back({false, {}, {}, 0});
+        break;
+      case Json::parse_event_t::key: {
+        Frame& top = stack_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second) {
+          duplicates_.push_back(child_path(container_path(), top.key) +
+                                ": duplicate key (each key may appear once per object)");
+        }
+        break;
+      }
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        stack_.pop_back();
+        element_done();
+        break;
+      case Json::parse_event_t::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+  const std::vector<std::string>& duplicates() const { return duplicates_; }
+
+ private:
+  struct Frame {
+    bool is_object;
+    std::set<std::string> keys;
+    std::string key;   // objects: the key being parsed
+    size_t index = 0;  // arrays: the element being parsed
+  };
+
+  void element_done() {
+    if (!stack_.empty() && !stack_.back().is_object) ++stack_.back().index;
+  }
+
+  // The path of the innermost container (the top frame).
+  std::string container_path() const {
+    std::string path;
+    for (size_t i = 0; i + 1 < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      path = f.is_object ? child_path(path, f.key) : path + "[" + std::to_string(f.index) + "]";
+    }
+    return path;
+  }
+
+  std::vector<Frame> stack_;
+  std::vector<std::string> duplicates_;
+};
+
+// 1-based line and column of the character at byte `offset` (columns count UTF-8
+// code points, so a non-ASCII character counts once).
+std::pair<size_t, size_t> line_and_column(std::string_view text, size_t offset) {
+  offset = std::min(offset, text.size());
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < offset; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else if ((c & 0xC0) != 0x80) {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+std::string location(std::string_view text, size_t offset) {
+  const auto [line, column] = line_and_column(text, offset);
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// nlohmann's message without its "[json.exception...] parse error at ...: " prefix.
+std::string parse_error_reason(const std::string& what) {
+  const size_t at = what.find("column ");
+  if (at != std::string::npos) {
+    const size_t colon = what.find(": ", at);
+    if (colon != std::string::npos) return what.substr(colon + 2);
+  }
+  const size_t bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+Error prefixed(std::string_view source, const std::string& lines) {
+  std::string message;
+  std::istringstream in(lines);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!message.empty()) message += '\n';
+    message += std::string(source) + ": " + line;
+  }
+  return Error{message};
+}
+
+Error prefixed(std::string_view source, const std::vector<std::string>& lines) {
+  std::string joined;
+  for (const auto& line : lines) joined += line + "\n";
+  return prefixed(source, joined);
+}
+
+// --- Writing -------------------------------------------------------------------
+
+Json spectrum_json(const SpectrumSpec& spec) {
+  switch (spec.kind) {
+    case SpectrumSpec::Kind::kConstant:
+      return spec.value;
+    case SpectrumSpec::Kind::kPowerLaw: {
+      Json j = Json::object();
+      j["at_nm"] = spec.at_nm;
+      j["value"] = spec.value;
+      j["angstrom_exponent"] = spec.exponent;
+      return j;
+    }
+    case SpectrumSpec::Kind::kTable: {
+      Json j = Json::object();
+      j["nm"] = spec.nm;
+      j["value"] = spec.values;
+      return j;
+    }
+  }
+  return nullptr;
+}
+
+Json profile_json(const DensityProfile& profile) {
+  Json j = Json::object();
+  switch (profile.type) {
+    case DensityProfile::Type::kExponential:
+      j["type"] = "exponential";
+      j["scale_height_m"] = profile.scale_height_m;
+      break;
+    case DensityProfile::Type::kTent:
+      j["type"] = "tent";
+      j["center_m"] = profile.center_m;
+      j["half_width_m"] = profile.half_width_m;
+      break;
+    case DensityProfile::Type::kConstant:
+      j["type"] = "constant";
+      break;
+  }
+  return j;
+}
+
+// Pretty-prints with two-space indentation, keeping arrays of numbers compact
+// (wrapped at 100 columns) so that a spectral table stays readable.
+void write(const Json& j, size_t indent, std::string& out) {
+  const std::string pad(indent, ' ');
+  if (j.is_object()) {
+    if (j.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    bool first = true;
+    for (const auto& item : j.items()) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + "  " + Json(item.key()).dump() + ": ";
+      write(item.value(), indent + 2, out);
+    }
+    out += "\n" + pad + "}";
+  } else if (j.is_array()) {
+    std::vector<std::string> items;
+    size_t length = 0;
+    bool scalars = true;
+    for (const auto& e : j) {
+      scalars = scalars && !e.is_structured();
+      items.push_back(e.dump());
+      length += items.back().size() + 2;
+    }
+    if (items.empty()) {
+      out += "[]";
+    } else if (scalars && indent + length < 80) {
+      out += "[";
+      for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+      out += "]";
+    } else if (scalars) {
+      out += "[\n" + pad + "  ";
+      size_t column = indent + 2;
+      for (size_t i = 0; i < items.size(); ++i) {
+        const std::string piece = items[i] + (i + 1 < items.size() ? "," : "");
+        if (i > 0) {
+          if (column + 1 + piece.size() > 100) {
+            out += "\n" + pad + "  ";
+            column = indent + 2;
+          } else {
+            out += " ";
+            ++column;
+          }
+        }
+        out += piece;
+        column += piece.size();
+      }
+      out += "\n" + pad + "]";
+    } else {
+      out += "[\n";
+      for (size_t i = 0; i < j.size(); ++i) {
+        out += pad + "  ";
+        write(j[i], indent + 2, out);
+        out += (i + 1 < j.size() ? ",\n" : "\n");
+      }
+      out += pad + "]";
+    }
+  } else {
+    out += j.dump();
+  }
+}
+
+}  // namespace
+
+Result<AtmosphereParams> params_from_json(std::string_view text, std::string_view source) {
+  Json document;
+  DuplicateKeyFinder duplicates;
+  try {
+    document = Json::parse(text.begin(), text.end(), std::ref(duplicates));
+  } catch (const Json::parse_error& e) {
+    // e.byte is the 1-based offset of the character that could not be read.
+    const size_t offset = e.byte > 0 ? static_cast<size_t>(e.byte - 1) : 0;
+    return Error{std::string(source) + ": malformed JSON at " + location(text, offset) + ": " +
+                 parse_error_reason(e.what())};
+  } catch (const Json::exception& e) {
+    // Numbers too large for a double ("number overflow parsing '1e400'") come as
+    // out_of_range without a position; the quoted literal locates them.
+    std::string message = std::string(source) + ": malformed JSON";
+    const std::string what = e.what();
+    const size_t open = what.find('\'');
+    const size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
+    if (close != std::string::npos) {
+      const size_t at = text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) message += " at " + location(text, at);
+    }
+    return Error{message + ": " + parse_error_reason(what)};
+  }
+  if (!duplicates.duplicates().empty()) return prefixed(source, duplicates.duplicates());
+
+  AtmosphereParams params;
+  Reader reader;
+  try {
+    reader.document(document, &params);
+  } catch (const std::exception& e) {  // not expected: every access is type-checked
+    return Error{std::string(source) + ": " + e.what()};
+  }
+  if (reader.failed()) return prefixed(source, reader.errors());
+
+  const Status status = validate(params);
+  if (!status.ok()) return prefixed(source, status.message());
+  return params;
+}
+
+Result<AtmosphereParams> load_params_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return Error{"cannot read parameter file \"" + path + "\": it is a directory"};
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Error{"cannot read parameter file \"" + path + "\": " + std::strerror(errno)};
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    return Error{"cannot read parameter file \"" + path + "\": " + std::strerror(errno)};
+  }
+  return params_from_json(text.str(), path);
+}
+
+std::string params_to_json(const AtmosphereParams& params) {
+  Json j = Json::object();
+  j["bottom_radius_m"] = params.bottom_radius_m;
+  j["top_radius_m"] = params.top_radius_m;
+  if (params.rayleigh) {
+    Json r = Json::object();
+    r["scattering_per_m"] = spectrum_json(params.rayleigh->scattering_per_m);
+    r["density"] = profile_json(params.rayleigh->density);
+    j["rayleigh"] = r;
+  }
+  if (params.mie) {
+    Json m = Json::object();
+    m["scattering_per_m"] = spectrum_json(params.mie->scattering_per_m);
+    m["extinction_per_m"] = spectrum_json(params.mie->extinction_per_m);
+    m["density"] = profile_json(params.mie->density);
+    Json phase = Json::object();
+    phase["model"] = params.mie->phase_model == MiePhaseModel::kCornetteShanks
+                         ? "cornette-shanks"
+                         : "henyey-greenstein";
+    phase["g"] = params.mie->g;
+    m["phase"] = phase;
+    j["mie"] = m;
+  }
+  if (params.ozone) {
+    Json o = Json::object();
+    o["absorption_per_m"] = spectrum_json(params.ozone->absorption_per_m);
+    o["density"] = profile_json(params.ozone->density);
+    j["ozone"] = o;
+  }
+  j["ground_albedo"] = spectrum_json(params.ground_albedo);
+  j["solar_irradiance"] = spectrum_json(params.solar_irradiance);
+  j["sun_angular_radius_rad"] = params.sun_angular_radius_rad;
+  std::string out;
+  write(j, 0, out);
+  out += "\n";
+  return out;
+}
+
+}  // namespace atmosphere

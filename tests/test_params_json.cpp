@@ -1,0 +1,451 @@
+// The JSON parameter format: the three SPEC and PROFILE forms, defaults, every
+// class of error (unknown key, wrong type, malformed text with line and column,
+// missing required key, duplicate key, invalid value), the round trip, and the
+// preset files and documentation example that must equal the presets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "atmosphere/params.h"
+#include "atmosphere/spectral_data.h"
+
+namespace atmosphere {
+namespace {
+
+const std::string kSourceDir = ATMOSPHERE_SOURCE_DIR;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+// Parsing fails and one line of the message holds every one of `parts`.
+::testing::AssertionResult FailsWith(const std::string& json,
+                                     const std::vector<std::string>& parts) {
+  const Result<AtmosphereParams> r = params_from_json(json, "test.json");
+  if (r.ok()) return ::testing::AssertionFailure() << "parsed:\n" << json;
+  for (const auto& line : lines_of(r.message())) {
+    if (line.rfind("test.json: ", 0) != 0) {
+      return ::testing::AssertionFailure() << "line without the source name: " << line;
+    }
+  }
+  for (const auto& line : lines_of(r.message())) {
+    bool all = true;
+    for (const auto& part : parts) all = all && line.find(part) != std::string::npos;
+    if (all) return ::testing::AssertionSuccess();
+  }
+  std::string wanted;
+  for (const auto& part : parts) wanted += "[" + part + "] ";
+  return ::testing::AssertionFailure() << "no line holds " << wanted << "in:\n" << r.message();
+}
+
+AtmosphereParams Parse(const std::string& json) {
+  Result<AtmosphereParams> r = params_from_json(json, "test.json");
+  EXPECT_TRUE(r.ok()) << r.message() << "\n" << json;
+  return r.ok() ? r.value() : AtmosphereParams();
+}
+
+// A document with the two required keys and `extra` members.
+std::string Doc(const std::string& extra = "") {
+  return R"({"bottom_radius_m": 6360000, "top_radius_m": 6420000)" +
+         (extra.empty() ? std::string() : ", " + extra) + "}";
+}
+
+// --- Equality of parameters (the fields each kind uses) -------------------------
+
+std::string DiffSpectrum(const std::string& path, const SpectrumSpec& a, const SpectrumSpec& b) {
+  if (a.kind != b.kind) return path + ".kind";
+  switch (a.kind) {
+    case SpectrumSpec::Kind::kConstant:
+      return a.value == b.value ? "" : path;
+    case SpectrumSpec::Kind::kPowerLaw:
+      if (a.value != b.value) return path + ".value";
+      if (a.at_nm != b.at_nm) return path + ".at_nm";
+      return a.exponent == b.exponent ? "" : path + ".angstrom_exponent";
+    case SpectrumSpec::Kind::kTable:
+      if (a.nm != b.nm) return path + ".nm";
+      return a.values == b.values ? "" : path + ".value";
+  }
+  return path;
+}
+
+std::string DiffProfile(const std::string& path, const DensityProfile& a, const DensityProfile& b) {
+  if (a.type != b.type) return path + ".type";
+  switch (a.type) {
+    case DensityProfile::Type::kExponential:
+      return a.scale_height_m == b.scale_height_m ? "" : path + ".scale_height_m";
+    case DensityProfile::Type::kTent:
+      if (a.center_m != b.center_m) return path + ".center_m";
+      return a.half_width_m == b.half_width_m ? "" : path + ".half_width_m";
+    case DensityProfile::Type::kConstant:
+      return "";
+  }
+  return path;
+}
+
+// The path of the first field in which `a` and `b` differ, or "".
+std::string Diff(const AtmosphereParams& a, const AtmosphereParams& b) {
+  std::string d;
+  auto first = [&d](const std::string& next) {
+    if (d.empty()) d = next;
+  };
+  if (a.bottom_radius_m != b.bottom_radius_m) first("bottom_radius_m");
+  if (a.top_radius_m != b.top_radius_m) first("top_radius_m");
+  if (a.rayleigh.has_value() != b.rayleigh.has_value()) {
+    first("rayleigh");
+  } else if (a.rayleigh) {
+    first(DiffSpectrum("rayleigh.scattering_per_m", a.rayleigh->scattering_per_m,
+                       b.rayleigh->scattering_per_m));
+    first(DiffProfile("rayleigh.density", a.rayleigh->density, b.rayleigh->density));
+  }
+  if (a.mie.has_value() != b.mie.has_value()) {
+    first("mie");
+  } else if (a.mie) {
+    first(DiffSpectrum("mie.scattering_per_m", a.mie->scattering_per_m, b.mie->scattering_per_m));
+    first(DiffSpectrum("mie.extinction_per_m", a.mie->extinction_per_m, b.mie->extinction_per_m));
+    first(DiffProfile("mie.density", a.mie->density, b.mie->density));
+    if (a.mie->phase_model != b.mie->phase_model) first("mie.phase.model");
+    if (a.mie->g != b.mie->g) first("mie.phase.g");
+  }
+  if (a.ozone.has_value() != b.ozone.has_value()) {
+    first("ozone");
+  } else if (a.ozone) {
+    first(DiffSpectrum("ozone.absorption_per_m", a.ozone->absorption_per_m,
+                       b.ozone->absorption_per_m));
+    first(DiffProfile("ozone.density", a.ozone->density, b.ozone->density));
+  }
+  first(DiffSpectrum("ground_albedo", a.ground_albedo, b.ground_albedo));
+  first(DiffSpectrum("solar_irradiance", a.solar_irradiance, b.solar_irradiance));
+  if (a.sun_angular_radius_rad != b.sun_angular_radius_rad) first("sun_angular_radius_rad");
+  return d;
+}
+
+// --- Reading the forms ---------------------------------------------------------
+
+TEST(ParamsJson, MinimalDocumentTakesTheDefaults) {
+  const AtmosphereParams p = Parse(Doc());
+  EXPECT_EQ(p.bottom_radius_m, 6360e3);
+  EXPECT_EQ(p.top_radius_m, 6420e3);
+  EXPECT_FALSE(p.rayleigh.has_value());
+  EXPECT_FALSE(p.mie.has_value());
+  EXPECT_FALSE(p.ozone.has_value());
+  EXPECT_EQ(p.ground_albedo.kind, SpectrumSpec::Kind::kConstant);
+  EXPECT_EQ(p.ground_albedo.value, 0.0);
+  EXPECT_EQ(p.solar_irradiance.values, astm_g173_solar_irradiance().values);
+  EXPECT_EQ(p.sun_angular_radius_rad, 0.004675);
+}
+
+TEST(ParamsJson, SpecNumber) {
+  const AtmosphereParams p = Parse(Doc(R"("ground_albedo": 0.25, "solar_irradiance": 2)"));
+  EXPECT_EQ(p.ground_albedo.kind, SpectrumSpec::Kind::kConstant);
+  EXPECT_EQ(p.ground_albedo.value, 0.25);
+  EXPECT_EQ(p.solar_irradiance.kind, SpectrumSpec::Kind::kConstant);
+  EXPECT_EQ(p.solar_irradiance.value, 2.0);
+}
+
+TEST(ParamsJson, SpecPowerLaw) {
+  const AtmosphereParams p = Parse(Doc(R"("rayleigh": {
+      "scattering_per_m": {"at_nm": 550, "value": 1.3558e-5, "angstrom_exponent": 4},
+      "density": {"type": "exponential", "scale_height_m": 8000}})"));
+  ASSERT_TRUE(p.rayleigh.has_value());
+  const SpectrumSpec& s = p.rayleigh->scattering_per_m;
+  EXPECT_EQ(s.kind, SpectrumSpec::Kind::kPowerLaw);
+  EXPECT_EQ(s.at_nm, 550.0);
+  EXPECT_EQ(s.value, 1.3558e-5);
+  EXPECT_EQ(s.exponent, 4.0);
+  EXPECT_NEAR(s.at(440.0), 1.3558e-5 * std::pow(440.0 / 550.0, -4.0), 1e-18);
+}
+
+TEST(ParamsJson, SpecTable) {
+  const AtmosphereParams p = Parse(Doc(R"("ground_albedo": {"nm": [400, 500, 700],
+                                                            "value": [0.1, 0.2, 0.4]})"));
+  EXPECT_EQ(p.ground_albedo.kind, SpectrumSpec::Kind::kTable);
+  EXPECT_EQ(p.ground_albedo.nm, (std::vector<double>{400.0, 500.0, 700.0}));
+  EXPECT_EQ(p.ground_albedo.values, (std::vector<double>{0.1, 0.2, 0.4}));
+  EXPECT_NEAR(p.ground_albedo.at(600.0), 0.3, 1e-15);
+  EXPECT_EQ(p.ground_albedo.at(300.0), 0.1);  // clamped outside
+}
+
+TEST(ParamsJson, ProfileForms) {
+  const AtmosphereParams p = Parse(Doc(R"(
+    "rayleigh": {"scattering_per_m": 1e-5, "density": {"type": "exponential", "scale_height_m": 8000}},
+    "mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6, "density": {"type": "constant"},
+            "phase": {"model": "cornette-shanks", "g": -0.3}},
+    "ozone": {"absorption_per_m": 1e-7, "density": {"type": "tent", "center_m": 25000, "half_width_m": 15000}})"));
+  ASSERT_TRUE(p.rayleigh && p.mie && p.ozone);
+  EXPECT_EQ(p.rayleigh->density.type, DensityProfile::Type::kExponential);
+  EXPECT_EQ(p.rayleigh->density.scale_height_m, 8000.0);
+  EXPECT_EQ(p.mie->density.type, DensityProfile::Type::kConstant);
+  EXPECT_EQ(p.mie->phase_model, MiePhaseModel::kCornetteShanks);
+  EXPECT_EQ(p.mie->g, -0.3);
+  EXPECT_EQ(p.mie->extinction_per_m.value, 2e-6);
+  EXPECT_EQ(p.ozone->density.type, DensityProfile::Type::kTent);
+  EXPECT_EQ(p.ozone->density.center_m, 25000.0);
+  EXPECT_EQ(p.ozone->density.half_width_m, 15000.0);
+}
+
+TEST(ParamsJson, PhaseModelDefaultsToHenyeyGreenstein) {
+  const AtmosphereParams p = Parse(Doc(R"("mie": {"scattering_per_m": 1e-6,
+      "extinction_per_m": 2e-6, "density": {"type": "constant"}, "phase": {"g": 0.5}})"));
+  ASSERT_TRUE(p.mie.has_value());
+  EXPECT_EQ(p.mie->phase_model, MiePhaseModel::kHenyeyGreenstein);
+  EXPECT_EQ(p.mie->g, 0.5);
+}
+
+// --- Errors --------------------------------------------------------------------
+
+TEST(ParamsJsonErrors, UnknownKeyIsNamedWithItsPathAndTheValidKeys) {
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"scattering_per_m": 1e-5,
+                          "density": {"type": "exponential", "scale_heigth_m": 8000}})"),
+                        {"rayleigh.density.scale_heigth_m: unknown key \"scale_heigth_m\"",
+                         "did you mean \"scale_height_m\"?", "valid keys in rayleigh.density",
+                         "\"type\", \"scale_height_m\""}));
+  EXPECT_TRUE(FailsWith(
+      Doc(R"("sun_angular_radius": 0.01)"),
+      {"sun_angular_radius: unknown key", "valid keys in the top level", "\"bottom_radius_m\"",
+       "\"sun_angular_radius_rad\"", "did you mean \"sun_angular_radius_rad\"?"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
+      "density": {"type": "constant"}, "phase": {"g": 0.5, "modle": "henyey-greenstein"}})"),
+                        {"mie.phase.modle: unknown key", "\"model\", \"g\""}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [400], "value": [0.1], "at_nm": 5})"),
+                        {"ground_albedo.at_nm: unknown key", "\"nm\", \"value\""}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"at_nm": 550, "value": 0.1, "exponent": 1})"),
+                        {"ground_albedo.exponent: unknown key", "\"angstrom_exponent\""}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
+      "density": {"type": "constant", "scale_height_m": 1200}, "phase": {"g": 0.5}})"),
+                        {"mie.density.scale_height_m: unknown key", "a constant profile"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("clouds": {})"), {"clouds: unknown key \"clouds\""}));
+}
+
+TEST(ParamsJsonErrors, WrongTypeNamesThePathTheExpectedTypeAndWhatWasFound) {
+  EXPECT_TRUE(FailsWith(R"({"bottom_radius_m": "6360000", "top_radius_m": 6420000})",
+                        {"bottom_radius_m: expected a number, found a string (\"6360000\")"}));
+  EXPECT_TRUE(
+      FailsWith(Doc(R"("rayleigh": [1, 2])"), {"rayleigh: expected an object, found an array"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": null)"), {"mie: expected an object, found null"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": true)"),
+                        {"ground_albedo: expected a spectrum", "boolean"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ozone": {"absorption_per_m": {"nm": [400, "500"], "value": [1, 2]},
+                                          "density": {"type": "constant"}})"),
+                        {"ozone.absorption_per_m.nm[1]: expected a number, found a string"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": 400, "value": [0.1]})"),
+                        {"ground_albedo.nm: expected an array of numbers, found a number"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"scattering_per_m": 1e-5,
+                                            "density": {"type": 3}})"),
+                        {"rayleigh.density.type: expected a string, found a number (3)"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
+      "density": {"type": "constant"}, "phase": {"g": "0.8"}})"),
+                        {"mie.phase.g: expected a number, found a string"}));
+  EXPECT_TRUE(FailsWith("[1, 2]", {"the top level: expected an object, found an array"}));
+}
+
+TEST(ParamsJsonErrors, UnknownEnumerationValues) {
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"scattering_per_m": 1e-5,
+                                            "density": {"type": "expo"}})"),
+                        {"rayleigh.density.type: unknown profile type \"expo\"",
+                         "\"exponential\", \"tent\", \"constant\""}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
+      "density": {"type": "constant"}, "phase": {"model": "rayleigh", "g": 0.8}})"),
+                        {"mie.phase.model: unknown phase model \"rayleigh\"",
+                         "\"henyey-greenstein\", \"cornette-shanks\""}));
+}
+
+TEST(ParamsJsonErrors, MissingRequiredKeys) {
+  EXPECT_TRUE(FailsWith(R"({"bottom_radius_m": 6360000})", {"top_radius_m: missing required key"}));
+  EXPECT_TRUE(FailsWith("{}", {"bottom_radius_m: missing required key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "density": {"type": "constant"},
+                                       "phase": {"g": 0.8}})"),
+                        {"mie.extinction_per_m: missing required key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
+                                       "density": {"type": "constant"}, "phase": {}})"),
+                        {"mie.phase.g: missing required key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ozone": {"absorption_per_m": 1e-7,
+                                         "density": {"type": "tent", "center_m": 25000}})"),
+                        {"ozone.density.half_width_m: missing required key", "a tent profile"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"scattering_per_m": 1e-5, "density": {}})"),
+                        {"rayleigh.density.type: missing required key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"scattering_per_m": {"at_nm": 550, "value": 1e-5},
+                                            "density": {"type": "constant"}})"),
+                        {"rayleigh.scattering_per_m.angstrom_exponent: missing required key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [400]})"),
+                        {"ground_albedo.value: missing required key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"density": {"type": "constant"}})"),
+                        {"rayleigh.scattering_per_m: missing required key"}));
+}
+
+TEST(ParamsJsonErrors, DuplicateKey) {
+  EXPECT_TRUE(FailsWith(Doc(R"("rayleigh": {"scattering_per_m": 1e-5,
+      "density": {"type": "exponential", "scale_height_m": 8000, "scale_height_m": 9000}})"),
+                        {"rayleigh.density.scale_height_m: duplicate key"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [1, 2], "value": [0, 0]},
+                               "ground_albedo": 0.1)"),
+                        {"ground_albedo: duplicate key"}));
+}
+
+TEST(ParamsJsonErrors, MalformedJsonReportsLineAndColumn) {
+  // The 'x' is the 8th character of line 3.
+  EXPECT_TRUE(FailsWith("{\n  \"bottom_radius_m\": 6360000,\n  \"top\": x\n}",
+                        {"malformed JSON at line 3, column 10", "invalid literal"}));
+  EXPECT_TRUE(FailsWith("{\n  \"a\": 1,\n}", {"malformed JSON at line 3, column 1"}));
+  EXPECT_TRUE(FailsWith("{\"a\": 1", {"malformed JSON at line 1, column 8", "end of input"}));
+  EXPECT_TRUE(FailsWith("", {"malformed JSON at line 1, column 1"}));
+  // Columns count characters, not bytes: "é" is two bytes in UTF-8.
+  EXPECT_TRUE(FailsWith("{\"\xc3\xa9\": 1 2}", {"malformed JSON at line 1, column 9"}));
+  EXPECT_TRUE(FailsWith("{\"bottom_radius_m\": 6360000}\n  }", {"line 2, column 3"}));
+  EXPECT_TRUE(FailsWith("{\"bottom_radius_m\":\n  1e400}",
+                        {"malformed JSON at line 2, column 3", "number overflow"}));
+  EXPECT_TRUE(FailsWith("{\"bottom_radius_m\": NaN}", {"malformed JSON at line 1, column 21"}));
+}
+
+TEST(ParamsJsonErrors, ValuesAreValidatedAfterParsing) {
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
+      "density": {"type": "constant"}, "phase": {"g": 1.5}})"),
+                        {"mie.phase.g = 1.5", "(-1, 1)"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [400, 500], "value": [0.1]})"),
+                        {"ground_albedo: nm has 2 entries but value has 1"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [], "value": []})"),
+                        {"ground_albedo: empty table"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [500, 400], "value": [0.1, 0.2]})"),
+                        {"ground_albedo.nm[1] = 400", "unsorted"}));
+  EXPECT_TRUE(FailsWith(R"({"bottom_radius_m": 6360000, "top_radius_m": 6000000})",
+                        {"top_radius_m = 6000000", "(bottom_radius_m = 6360000, inf) m"}));
+  EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 3e-6, "extinction_per_m": 2e-6,
+      "density": {"type": "constant"}, "phase": {"g": 0.8}})"),
+                        {"mie.scattering_per_m = 3e-06", "mie.extinction_per_m = 2e-06"}));
+}
+
+TEST(ParamsJsonErrors, EveryProblemIsReportedOnItsOwnLine) {
+  const Result<AtmosphereParams> r = params_from_json(
+      R"({"bottom_radius_m": "x", "top_radiu_m": 1, "mie": 3, "ground_albedo": [0.1]})", "f.json");
+  ASSERT_FALSE(r.ok());
+  const std::vector<std::string> lines = lines_of(r.message());
+  EXPECT_EQ(lines.size(), 5u) << r.message();  // type, unknown, missing top, mie, albedo
+  for (const auto& line : lines) EXPECT_EQ(line.rfind("f.json: ", 0), 0u) << line;
+}
+
+// --- Round trip and files -------------------------------------------------------
+
+AtmosphereParams EveryKind() {
+  AtmosphereParams p = earth_preset();
+  p.mie->phase_model = MiePhaseModel::kCornetteShanks;
+  p.mie->g = -0.123456789012345;
+  p.mie->density = DensityProfile::constant();
+  p.mie->extinction_per_m = SpectrumSpec::power_law(1.0 / 3.0, 500.0, 1.3);
+  p.mie->scattering_per_m = SpectrumSpec::power_law(0.1, 500.0, 1.3);
+  p.rayleigh->density = DensityProfile::tent(1234.5, 0.1);
+  p.ground_albedo = SpectrumSpec::table({400.0, 550.5, 700.0}, {0.1, 1.0 / 7.0, 0.3});
+  p.solar_irradiance = SpectrumSpec::constant(1.8);
+  p.sun_angular_radius_rad = 0.01;
+  p.bottom_radius_m = 3389.5e3;
+  p.top_radius_m = 3389.5e3 + 1.0 / 3.0;
+  return p;
+}
+
+TEST(ParamsJsonRoundTrip, PresetsAndEveryKindSurviveExactly) {
+  std::vector<std::pair<std::string, AtmosphereParams>> cases;
+  for (const auto& name : preset_names()) cases.emplace_back(name, *preset(name));
+  cases.emplace_back("every kind", EveryKind());
+  cases.emplace_back("empty", AtmosphereParams());
+  for (const auto& [name, params] : cases) {
+    ASSERT_TRUE(validate(params).ok()) << name << ": " << validate(params).message();
+    const std::string json = params_to_json(params);
+    const Result<AtmosphereParams> back = params_from_json(json, name);
+    ASSERT_TRUE(back.ok()) << name << ": " << back.message() << "\n" << json;
+    EXPECT_EQ(Diff(params, *back), "") << name << "\n" << json;
+    EXPECT_EQ(params_to_json(*back), json) << name;
+  }
+}
+
+TEST(ParamsJsonRoundTrip, OutputIsReadableJson) {
+  const std::string json = params_to_json(earth_preset());
+  EXPECT_EQ(json.rfind("{\n  \"bottom_radius_m\": 6360000.0,\n  \"top_radius_m\": 6420000.0,", 0),
+            0u)
+      << json;
+  EXPECT_NE(json.find("\"type\": \"exponential\""), std::string::npos);
+  EXPECT_NE(json.find("\"model\": \"henyey-greenstein\""), std::string::npos);
+  for (const auto& line : lines_of(json)) EXPECT_LE(line.size(), 100u) << line;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// presets/NAME.json are params_to_json(preset(NAME)). To regenerate them after a
+// preset changes, run this test with ATMOSPHERE_UPDATE_PRESETS=1.
+TEST(ParamsJsonFiles, PresetFilesEqualThePresets) {
+  const bool update = std::getenv("ATMOSPHERE_UPDATE_PRESETS") != nullptr;
+  for (const auto& name : preset_names()) {
+    const std::string path = kSourceDir + "/presets/" + name + ".json";
+    const AtmosphereParams expected = *preset(name);
+    if (update) {
+      std::ofstream out(path, std::ios::binary);
+      out << params_to_json(expected);
+      ASSERT_TRUE(out.good()) << path;
+    }
+    const Result<AtmosphereParams> loaded = load_params_file(path);
+    ASSERT_TRUE(loaded.ok()) << loaded.message();
+    EXPECT_EQ(Diff(expected, *loaded), "")
+        << path << " differs from the preset; regenerate with ATMOSPHERE_UPDATE_PRESETS=1";
+    EXPECT_EQ(ReadFile(path), params_to_json(expected))
+        << path << " is not params_to_json's output; regenerate with ATMOSPHERE_UPDATE_PRESETS=1";
+  }
+}
+
+// The full example in docs/parameters.md (the ```json block after the heading
+// "## Full example") is the earth preset.
+TEST(ParamsJsonFiles, DocumentationExampleIsTheEarthPreset) {
+  const std::string doc = ReadFile(kSourceDir + "/docs/parameters.md");
+  const size_t heading = doc.find("\n## Full example");
+  ASSERT_NE(heading, std::string::npos) << "no \"## Full example\" in docs/parameters.md";
+  const std::string fence = "```json\n";
+  const size_t start = doc.find(fence, heading);
+  ASSERT_NE(start, std::string::npos) << "no ```json block after \"## Full example\"";
+  const size_t end = doc.find("```", start + fence.size());
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = doc.substr(start + fence.size(), end - start - fence.size());
+  const Result<AtmosphereParams> p = params_from_json(example, "docs/parameters.md");
+  ASSERT_TRUE(p.ok()) << p.message();
+  EXPECT_EQ(Diff(earth_preset(), *p), "");
+}
+
+TEST(ParamsJsonFiles, UnreadableFileIsAClearError) {
+  const std::string missing = kSourceDir + "/presets/no-such-preset.json";
+  const Result<AtmosphereParams> r = load_params_file(missing);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("cannot read parameter file \"" + missing + "\""), std::string::npos)
+      << r.message();
+  EXPECT_NE(r.message().find("No such file"), std::string::npos) << r.message();
+
+  const Result<AtmosphereParams> dir = load_params_file(kSourceDir + "/presets");
+  ASSERT_FALSE(dir.ok());
+  EXPECT_NE(dir.message().find("is a directory"), std::string::npos) << dir.message();
+}
+
+TEST(ParamsJsonFiles, ErrorsInAFileNameTheFile) {
+  const std::string dir = ATMOSPHERE_TEST_OUTPUT_DIR;
+  std::string command = "mkdir -p '" + dir + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string path = dir + "/params_json_bad.json";
+  {
+    std::ofstream out(path);
+    out << "{\n  \"bottom_radius_m\": 6360000,\n  \"top_radius_m\": 6420000,\n"
+           "  \"sun_angular_radius_rad\": 2\n}\n";
+  }
+  const Result<AtmosphereParams> r = load_params_file(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message().rfind(path + ": sun_angular_radius_rad = 2", 0), 0u) << r.message();
+}
+
+}  // namespace
+}  // namespace atmosphere
