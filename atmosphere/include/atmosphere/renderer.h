@@ -1,0 +1,196 @@
+// The GPU sky renderer: single scattering along every view ray in a GLSL 3.30
+// core fragment shader, with the sun's transmittance looked up in a precomputed
+// transmittance table (or marched, for comparison), the planet's shadow, the
+// ground and the sun disk, drawn as a full-screen pass into the caller's
+// framebuffer.
+//
+// Integration (see also atmosphere/headless.h for an offscreen context):
+//
+//   auto renderer = atmosphere::SkyRenderer::create(
+//       [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+//   if (!renderer) { log(renderer.message()); ... }
+//   renderer->set_atmosphere(atmosphere::earth_preset());
+//   renderer->set_colour(atmosphere::ColourSettings::spectral(16));
+//   ...every frame, with the renderer's context current:
+//   renderer->draw(view, {framebuffer, {0, 0, width, height}}, options);
+//
+// Context. The renderer belongs to the GL context (or share group) that was
+// current when it was created; every call, and its destructor, must be made with
+// that context current. It keeps no global state: two renderers, in one context
+// or in two, are independent.
+//
+// Work skipped. The transmittance table is built on the CPU (from the shared
+// GLSL/C++ maths) and uploaded only when the atmosphere or the wavelengths change;
+// the shader program is rebuilt only when the number of wavelength bands
+// changes. last_report() says what the last call rebuilt and what it skipped.
+//
+// GL state. draw() and prepare() change, and restore before returning, exactly
+// this state:
+//   - the current program (glUseProgram) and vertex array binding;
+//   - GL_ARRAY_BUFFER and GL_PIXEL_UNPACK_BUFFER bindings;
+//   - the draw and read framebuffer bindings, and the viewport;
+//   - the active texture unit; on the renderer's unit (RendererOptions::
+//     texture_unit): the GL_TEXTURE_2D_ARRAY binding and the sampler binding;
+//   - the pixel unpack parameters (GL_UNPACK_ALIGNMENT, _ROW_LENGTH,
+//     _IMAGE_HEIGHT, _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES, _SWAP_BYTES,
+//     _LSB_FIRST);
+//   - the colour write mask and the polygon mode;
+//   - the enables GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
+//     GL_STENCIL_TEST, GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD,
+//     GL_SAMPLE_ALPHA_TO_COVERAGE, GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all are
+//     disabled while the sky is drawn, so the values written are exactly those
+//     the output mode defines).
+// It writes the colour buffers of the caller's framebuffer (the caller's draw
+// buffers) inside the viewport, and nothing else: no depth or stencil writes.
+// glGetError is consulted (and so drained) only where the renderer uploads a
+// texture.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "atmosphere/camera.h"
+#include "atmosphere/colour.h"
+#include "atmosphere/params.h"
+#include "atmosphere/result.h"
+
+namespace atmosphere {
+
+// A getProcAddress-style loader: the address of a GL entry point by name
+// ("glDrawArrays"), or null. Wrap the one of your window system, e.g.
+//   [](const char* n) { return reinterpret_cast<void*>(glfwGetProcAddress(n)); }
+using GlProcLoader = std::function<void*(const char* name)>;
+
+enum class ColourMode {
+  kRgb,       // the fast path: 3 wavelengths (680, 550, 440 nm), one band
+  kSpectral,  // N wavelengths, uniform over 360-830 nm, in bands of 4
+};
+
+// The wavelengths the renderer integrates and how they become colour: radiance at
+// each wavelength is weighted by spectrum_to_xyz_weights(wavelengths) into CIE XYZ
+// (cd m^-2), then converted to linear sRGB.
+struct ColourSettings {
+  ColourMode mode = ColourMode::kSpectral;
+  std::vector<double> wavelengths_nm;  // distinct, any order, in [360, 830], 1..kMaxWavelengths
+
+  static ColourSettings rgb();
+  static ColourSettings spectral(int count = kDefaultSpectralWavelengths);
+
+  // The default of spectral(): its luminance error against the 48-wavelength
+  // reference is measured in tests/test_gpu_vs_reference.cpp.
+  static constexpr int kDefaultSpectralWavelengths = 16;
+  static constexpr int kMaxWavelengths = 64;
+};
+
+// Where draw() writes: a framebuffer object name of the caller (0: the default
+// framebuffer) and the viewport in it, in pixels from its bottom-left corner. The
+// camera's image (Camera::width x height) is stretched over the viewport, so
+// pixel centres coincide when the two sizes are equal.
+struct Viewport {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+struct DrawTarget {
+  unsigned framebuffer = 0;
+  Viewport viewport;
+};
+
+enum class OutputMode {
+  // Linear sRGB in cd m^-2 (Y is luminance), alpha 1 where there is a view ray
+  // and 0 outside a fisheye's circle: for a float target (GL_RGBA32F/RGBA16F).
+  kLinear,
+  // tone_map(rgb, exposure) (1 - exp(-exposure x)), then the sRGB transfer curve:
+  // for an 8-bit (GL_RGBA8) target, matching colour.h's to_srgb8 up to rounding.
+  kToneMappedSrgb,
+  // The unit view direction (world frame of camera.h) in rgb, alpha as kLinear:
+  // for tests of the camera mapping.
+  kViewDirection,
+};
+
+enum class ShadowMode {
+  kTransmittanceTable,  // the sun's transmittance from the table (the fast path)
+  kShadowMarch,         // a shadow ray marched at every view sample (for comparison)
+};
+
+struct DrawOptions {
+  double exposure = kDefaultExposure;  // cd^-1 m^2, for kToneMappedSrgb
+  OutputMode output = OutputMode::kLinear;
+  ShadowMode shadow = ShadowMode::kTransmittanceTable;
+  int view_samples = 32;    // quadrature nodes along each view ray, [1, 1024]
+  int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
+  bool sun_disk = true;
+  bool ground = true;
+};
+
+struct RendererOptions {
+  // The texture unit (0-based) the renderer binds its table on while drawing.
+  int texture_unit = 0;
+  // Transmittance table size (texels along mu and along r); 0: the table's
+  // default.
+  int table_mu_size = 0;
+  int table_r_size = 0;
+};
+
+// What the last set_*(), prepare() or draw() call rebuilt and what it skipped.
+struct RenderReport {
+  bool params_changed = false;     // set_atmosphere/set_colour saw a change
+  bool program_built = false;      // the sky program was (re)compiled and linked
+  bool table_built = false;        // the transmittance table was rebuilt on the CPU
+  bool table_uploaded = false;     // ... and uploaded to the GPU
+  bool uniforms_uploaded = false;  // atmosphere uniforms re-sent to the program
+  bool drawn = false;              // the sky pass ran
+  double table_build_ms = 0.0;     // CPU time of the last table build
+  double table_upload_ms = 0.0;
+  int table_mu_size = 0;
+  int table_r_size = 0;
+  int bands = 0;  // texture layers (4 wavelengths each)
+  int wavelengths = 0;
+  // One line, e.g. "table: skipped (unchanged); program: skipped; uniforms:
+  // skipped; sky pass: drawn".
+  std::string summary() const;
+};
+
+class SkyRenderer {
+ public:
+  // Loads the GL entry points through `loader` and checks the current context
+  // (OpenGL 3.3 or newer, GLSL 3.30). Compiles nothing yet: programs and tables
+  // are made on the first prepare() or draw(). The atmosphere starts as
+  // earth_preset() and the colour as ColourSettings::spectral().
+  static Result<SkyRenderer> create(const GlProcLoader& loader,
+                                    const RendererOptions& options = {});
+
+  SkyRenderer(SkyRenderer&&) noexcept;
+  SkyRenderer& operator=(SkyRenderer&&) noexcept;
+  ~SkyRenderer();  // deletes its GL objects: its context must be current
+
+  // Validates and stores; the table is rebuilt on the next prepare()/draw() only
+  // if the parameters differ from the current ones. Needs no current context.
+  Status set_atmosphere(const AtmosphereParams& params);
+  Status set_colour(const ColourSettings& colour);
+
+  // Builds whatever is out of date (program, table, uniforms) without drawing.
+  Status prepare();
+
+  // Draws the sky for `view` into `target`. The camera's model and angles come
+  // from view.camera; its width and height define the image that is stretched
+  // over target.viewport.
+  Status draw(const SkyView& view, const DrawTarget& target, const DrawOptions& options = {});
+
+  const RenderReport& last_report() const;
+  const AtmosphereParams& atmosphere() const;
+  const ColourSettings& colour() const;
+  // The GL_VERSION and GL_RENDERER strings of the context.
+  std::string gl_description() const;
+
+  struct Impl;
+
+ private:
+  explicit SkyRenderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace atmosphere

@@ -1,0 +1,32 @@
+// Helpers for the GPU tests: an OSMesa context per test binary, rendering a view
+// into an offscreen float target and reading it back.
+#pragma once
+
+#include <string>
+
+#include "atmosphere/headless.h"
+#include "atmosphere/image.h"
+#include "atmosphere/renderer.h"
+#include "atmosphere/result.h"
+
+namespace atmosphere::testing {
+
+// A lazily created OSMesa context shared by the tests of one binary (made current
+// on every call). Aborts the test binary with the error if there is none.
+HeadlessContext& shared_context();
+
+// Draws `view` with `renderer` into a fresh target of the camera's size (cleared
+// to `clear_value`), reads it back.
+Result<Image> render_view(SkyRenderer& renderer, const SkyView& view,
+                          const DrawOptions& options = {}, float clear_value = 0.0f);
+
+// A view with the given camera model and size.
+SkyView make_view(CameraModel model, int width, int height, double altitude_m,
+                  double sun_elevation_deg, double sun_azimuth_deg = 0.0);
+
+// Directory for test artefacts: the environment variable ATMOSPHERE_TEST_OUTPUT_DIR
+// if set, else `fallback` (pass the ATMOSPHERE_TEST_OUTPUT_DIR compile definition);
+// created on demand.
+std::string test_output_dir(const std::string& fallback);
+
+}  // namespace atmosphere::testing
