@@ -12,7 +12,7 @@ add_library(atmosphere_test_support STATIC ${ATMOSPHERE_TEST_SUPPORT}
 target_include_directories(atmosphere_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/atmosphere/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(atmosphere_test_support PUBLIC atmosphere::atmosphere atmosphere::headless
-                                                     GTest::gtest)
+                                                     GTest::gtest nlohmann_json::nlohmann_json)
 atmosphere_warnings(atmosphere_test_support)
 
 foreach(source ${ATMOSPHERE_TEST_SOURCES})

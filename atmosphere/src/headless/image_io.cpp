@@ -1,0 +1,390 @@
+// Image files: PNG through stb (the implementations are compiled here, static, so
+// they cannot clash with another copy of stb in a program) and PFM by hand. Every
+// write goes through write_file_atomically().
+#include "atmosphere/image_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wall"
+#pragma GCC diagnostic ignored "-Wextra"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb_image_write.h>
+#define STB_IMAGE_STATIC
+#define STBI_ONLY_PNG
+#define STBI_NO_STDIO
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace atmosphere {
+namespace {
+
+// The largest image side accepted when reading (guards against absurd headers).
+constexpr long kMaxSide = 1 << 16;
+
+std::string errno_text(int error) { return std::strerror(error); }
+
+std::string directory_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string base_name_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string lower_extension(const std::string& path) {
+  const std::string base = base_name_of(path);
+  const size_t dot = base.find_last_of('.');
+  if (dot == std::string::npos || dot == 0) return "";
+  std::string ext = base.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::string extension_list() {
+  std::string list;
+  for (const std::string& ext : image_file_extensions()) {
+    if (!list.empty()) list += ", ";
+    list += ext;
+  }
+  return list;
+}
+
+Status check_image(const std::string& path, int width, int height, size_t have, size_t need) {
+  if (width <= 0 || height <= 0) {
+    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(width) + "x" +
+                 std::to_string(height) + ")"};
+  }
+  if (have != need) {
+    return Error{"cannot write '" + path + "': the image holds " + std::to_string(have) +
+                 " values where " + std::to_string(width) + "x" + std::to_string(height) +
+                 " needs " + std::to_string(need)};
+  }
+  return Status::ok_status();
+}
+
+Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Error{"cannot read '" + path + "': " + errno_text(errno)};
+  }
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  if (in.bad()) return Error{"cannot read '" + path + "': read error"};
+  return bytes;
+}
+
+void append_float_le(std::vector<std::uint8_t>& out, float value) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(bits >> (8 * i)));
+}
+
+float read_float(const std::uint8_t* p, bool little_endian) {
+  std::uint32_t bits = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int shift = little_endian ? 8 * i : 8 * (3 - i);
+    bits |= static_cast<std::uint32_t>(p[i]) << shift;
+  }
+  float value = 0.0f;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
+std::uint8_t encode_channel(double tone_mapped) {
+  if (!std::isfinite(tone_mapped)) return 0;
+  return to_srgb8(std::clamp(tone_mapped, 0.0, 1.0));
+}
+
+std::uint8_t encode_alpha(float alpha) {
+  if (!std::isfinite(alpha)) return 0;
+  return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(double{alpha}, 0.0, 1.0)));
+}
+
+}  // namespace
+
+const std::vector<std::string>& image_file_extensions() {
+  static const std::vector<std::string> extensions = {".png", ".pfm"};
+  return extensions;
+}
+
+bool has_image_file_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  const auto& known = image_file_extensions();
+  return std::find(known.begin(), known.end(), ext) != known.end();
+}
+
+Status write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  if (path.empty()) return Error{"cannot write a file with an empty name"};
+  const std::string directory = directory_of(path);
+  const std::string stem = directory + "/." + base_name_of(path) + ".tmp-" +
+                           std::to_string(static_cast<long>(::getpid())) + "-";
+  static std::atomic<unsigned> counter{0};
+
+  std::string temp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    temp = stem + std::to_string(counter.fetch_add(1));
+    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) {
+    const int error = errno;
+    struct stat info {};
+    std::string why = errno_text(error);
+    if (::stat(directory.c_str(), &info) != 0) {
+      why = "the directory '" + directory + "' does not exist";
+    } else if (!S_ISDIR(info.st_mode)) {
+      why = "'" + directory + "' is not a directory";
+    }
+    return Error{"cannot write '" + path + "': " + why};
+  }
+
+  auto fail = [&](const std::string& what, int error) -> Status {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    return Error{"cannot write '" + path + "': " + what + ": " + errno_text(error)};
+  };
+  size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return fail("write failed", errno);
+    }
+    written += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0) return fail("fsync failed", errno);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    return Error{"cannot write '" + path + "': close failed: " + errno_text(error)};
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    return Error{"cannot write '" + path + "': " + errno_text(error)};
+  }
+  return Status::ok_status();
+}
+
+Srgb8Image encode_srgb8(const Image& image, double exposure, int channels) {
+  channels = channels == 3 ? 3 : 4;
+  Srgb8Image out(image.width, image.height, channels);
+  const size_t count = std::min(
+      image.pixels.size(), static_cast<size_t>(image.width) * static_cast<size_t>(image.height));
+  for (size_t i = 0; i < count; ++i) {
+    const glm::vec4& p = image.pixels[i];
+    std::uint8_t* q = &out.pixels[i * static_cast<size_t>(channels)];
+    if (p.a > 0.0f) {
+      const glm::dvec3 mapped = tone_map(glm::dvec3(p.r, p.g, p.b), exposure);
+      q[0] = encode_channel(mapped.r);
+      q[1] = encode_channel(mapped.g);
+      q[2] = encode_channel(mapped.b);
+    } else {
+      q[0] = q[1] = q[2] = 0;
+    }
+    if (channels == 4) q[3] = encode_alpha(p.a);
+  }
+  return out;
+}
+
+Status write_png(const std::string& path, const Srgb8Image& image) {
+  if (image.channels < 1 || image.channels > 4) {
+    return Error{"cannot write '" + path + "': a PNG has 1 to 4 channels, not " +
+                 std::to_string(image.channels)};
+  }
+  const Status ok = check_image(
+      path, image.width, image.height, image.pixels.size(),
+      static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * image.channels);
+  if (!ok) return ok;
+  std::vector<std::uint8_t> bytes;
+  auto sink = [](void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+    const auto* begin = static_cast<const std::uint8_t*>(data);
+    out->insert(out->end(), begin, begin + size);
+  };
+  if (stbi_write_png_to_func(sink, &bytes, image.width, image.height, image.channels,
+                             image.pixels.data(), image.width * image.channels) == 0) {
+    return Error{"cannot write '" + path + "': PNG encoding failed"};
+  }
+  return write_file_atomically(path, bytes);
+}
+
+Status write_png(const std::string& path, const Image& image, double exposure,
+                 PngChannels channels) {
+  const Status ok =
+      check_image(path, image.width, image.height, image.pixels.size(),
+                  static_cast<size_t>(image.width) * static_cast<size_t>(image.height));
+  if (!ok) return ok;
+  if (!std::isfinite(exposure) || exposure <= 0.0) {
+    return Error{"cannot write '" + path + "': exposure must be finite and > 0, not " +
+                 std::to_string(exposure)};
+  }
+  int count = 4;
+  if (channels == PngChannels::kRgb) {
+    count = 3;
+  } else if (channels == PngChannels::kAuto) {
+    const bool any_transparent = std::any_of(image.pixels.begin(), image.pixels.end(),
+                                             [](const glm::vec4& p) { return !(p.a >= 1.0f); });
+    count = any_transparent ? 4 : 3;
+  }
+  return write_png(path, encode_srgb8(image, exposure, count));
+}
+
+Result<Srgb8Image> read_png(const std::string& path, int channels) {
+  if (channels != 0 && channels != 3 && channels != 4) {
+    return Error{"cannot read '" + path + "': channels must be 0, 3 or 4, not " +
+                 std::to_string(channels)};
+  }
+  auto bytes = read_whole_file(path);
+  if (!bytes) return Error{bytes.message()};
+  if (bytes->size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
+    return Error{"cannot read '" + path + "': file too large"};
+  }
+  int width = 0, height = 0, in_file = 0;
+  if (stbi_info_from_memory(bytes->data(), static_cast<int>(bytes->size()), &width, &height,
+                            &in_file) == 0) {
+    return Error{"cannot read '" + path + "': not a PNG (" + stbi_failure_reason() + ")"};
+  }
+  int wanted = channels;
+  if (wanted == 0) wanted = (in_file == 2 || in_file == 4) ? 4 : 3;
+  stbi_uc* data = stbi_load_from_memory(bytes->data(), static_cast<int>(bytes->size()), &width,
+                                        &height, &in_file, wanted);
+  if (data == nullptr) {
+    return Error{"cannot read '" + path + "': " + stbi_failure_reason()};
+  }
+  Srgb8Image image(width, height, wanted);
+  std::memcpy(image.pixels.data(), data, image.pixels.size());
+  stbi_image_free(data);
+  return image;
+}
+
+Status write_pfm(const std::string& path, const Image& image) {
+  const Status ok =
+      check_image(path, image.width, image.height, image.pixels.size(),
+                  static_cast<size_t>(image.width) * static_cast<size_t>(image.height));
+  if (!ok) return ok;
+  const std::string header =
+      "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
+  std::vector<std::uint8_t> bytes(header.begin(), header.end());
+  bytes.reserve(header.size() + image.pixels.size() * 12);
+  for (int y = image.height - 1; y >= 0; --y) {
+    for (int x = 0; x < image.width; ++x) {
+      const glm::vec4& p = image.at(x, y);
+      const bool ray = p.a > 0.0f;
+      append_float_le(bytes, ray ? p.r : 0.0f);
+      append_float_le(bytes, ray ? p.g : 0.0f);
+      append_float_le(bytes, ray ? p.b : 0.0f);
+    }
+  }
+  return write_file_atomically(path, bytes);
+}
+
+Result<Image> read_pfm(const std::string& path) {
+  auto loaded = read_whole_file(path);
+  if (!loaded) return Error{loaded.message()};
+  const std::vector<std::uint8_t>& bytes = *loaded;
+  const std::string bad = "cannot read '" + path + "': not a valid PFM file: ";
+
+  // The header: three whitespace-separated fields (magic, "W H", scale), then
+  // exactly one whitespace character before the binary data.
+  size_t pos = 0;
+  auto skip_space = [&]() {
+    while (pos < bytes.size() && std::isspace(bytes[pos])) ++pos;
+  };
+  auto token = [&]() {
+    skip_space();
+    std::string t;
+    while (pos < bytes.size() && !std::isspace(bytes[pos]) && t.size() < 64) {
+      t.push_back(static_cast<char>(bytes[pos++]));
+    }
+    return t;
+  };
+  const std::string magic = token();
+  if (magic != "PF" && magic != "Pf") return Error{bad + "it does not start with PF or Pf"};
+  const int channels = magic == "PF" ? 3 : 1;
+  long width = 0, height = 0;
+  double scale = 0.0;
+  {
+    const std::string w = token(), h = token(), s = token();
+    char* end = nullptr;
+    width = std::strtol(w.c_str(), &end, 10);
+    if (w.empty() || *end != '\0') return Error{bad + "bad width '" + w + "'"};
+    height = std::strtol(h.c_str(), &end, 10);
+    if (h.empty() || *end != '\0') return Error{bad + "bad height '" + h + "'"};
+    scale = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !std::isfinite(scale) || scale == 0.0) {
+      return Error{bad + "bad scale '" + s + "' (negative: little-endian, positive: big)"};
+    }
+  }
+  if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide) {
+    return Error{bad + "size " + std::to_string(width) + "x" + std::to_string(height) +
+                 " outside 1.." + std::to_string(kMaxSide)};
+  }
+  if (pos >= bytes.size() || !std::isspace(bytes[pos])) {
+    return Error{bad + "no whitespace after the header"};
+  }
+  ++pos;
+  const size_t need = static_cast<size_t>(width) * static_cast<size_t>(height) * channels * 4;
+  if (bytes.size() - pos < need) {
+    return Error{bad + "it holds " + std::to_string(bytes.size() - pos) + " bytes of data where " +
+                 std::to_string(need) + " are needed"};
+  }
+  const bool little_endian = scale < 0.0;
+  Image image(static_cast<int>(width), static_cast<int>(height));
+  const std::uint8_t* data = bytes.data() + pos;
+  for (int row = 0; row < image.height; ++row) {
+    const int y = image.height - 1 - row;  // rows are stored bottom to top
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = data + (static_cast<size_t>(row) * image.width + x) * channels * 4;
+      glm::vec4& out = image.at(x, y);
+      if (channels == 3) {
+        out = glm::vec4(read_float(p, little_endian), read_float(p + 4, little_endian),
+                        read_float(p + 8, little_endian), 1.0f);
+      } else {
+        const float v = read_float(p, little_endian);
+        out = glm::vec4(v, v, v, 1.0f);
+      }
+    }
+  }
+  return image;
+}
+
+Status write_image(const std::string& path, const Image& image, double exposure) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".png") return write_png(path, image, exposure);
+  if (ext == ".pfm") return write_pfm(path, image);
+  if (ext.empty()) {
+    return Error{"cannot write '" + path +
+                 "': the name has no image file extension; valid: " + extension_list()};
+  }
+  return Error{"cannot write '" + path + "': unknown image file extension '" + ext +
+               "'; valid extensions: " + extension_list()};
+}
+
+}  // namespace atmosphere

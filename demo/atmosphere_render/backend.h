@@ -1,0 +1,100 @@
+// Render backends of atmosphere-render: each turns an atmosphere and a view into
+// an image. A backend lives in its own backend_<name>.cpp and registers itself
+// with a static BackendRegistration, so adding one needs no edit elsewhere:
+//
+//   namespace {
+//   class GpuBackend final : public Backend { ... };
+//   const BackendRegistration kGpu{"gpu", "OpenGL 3.3 sky shader on OSMesa", 100,
+//                                  [] { return std::make_unique<GpuBackend>(); }};
+//   }  // namespace
+//
+// The registered backend with the highest priority is the default of
+// `render --backend` (the reference registers with priority 0).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atmosphere/camera.h"
+#include "atmosphere/colour.h"
+#include "atmosphere/image.h"
+#include "atmosphere/image_io.h"
+#include "atmosphere/params.h"
+#include "atmosphere/result.h"
+
+namespace CLI {
+class App;
+}
+
+namespace atmosphere_render {
+
+// Options of `render` that every backend receives.
+struct RenderOptions {
+  // Number of wavelengths (uniform over 360-830 nm) for a spectral backend;
+  // nothing: the backend's default.
+  std::optional<int> wavelengths;
+  // Exposure (cd^-1 m^2) for a backend that also produces tone-mapped 8-bit output.
+  double exposure = atmosphere::kDefaultExposure;
+  // Called now and then with the fraction done, in [0, 1], from the calling
+  // thread; may be empty.
+  std::function<void(double)> progress;
+};
+
+// What a backend produced.
+struct RenderOutput {
+  // Linear sRGB in cd m^-2 (alpha 0 where there is no ray). Always filled.
+  atmosphere::Image image;
+  // An already tone-mapped and sRGB-encoded version (as read back from a GPU's
+  // sRGB8 target, made with RenderOptions::exposure); when present it is what a
+  // .png output gets, otherwise the PNG is encoded from `image`.
+  std::optional<atmosphere::Srgb8Image> srgb8;
+  // A short backend-specific note for the summary line, e.g. "48 wavelengths,
+  // 3.1e+07 samples/s".
+  std::string summary;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+
+  // Adds backend-specific options to the `render` subcommand (put them in an
+  // option group named after the backend). Called once for every registered
+  // backend before parsing, so option names must not clash between backends.
+  virtual void add_options(CLI::App& render) { (void)render; }
+
+  // Checks the values of this backend's own options and `options` after parsing
+  // (only for the selected backend); an error is a usage error (exit code 2).
+  virtual atmosphere::Status check_options(const RenderOptions& options) const {
+    (void)options;
+    return atmosphere::Status::ok_status();
+  }
+
+  // Renders. `params` has been validated; `view` has the size and camera. An
+  // error is a failure at run time (exit code 1).
+  virtual atmosphere::Result<RenderOutput> render(const atmosphere::AtmosphereParams& params,
+                                                  const atmosphere::SkyView& view,
+                                                  const RenderOptions& options) = 0;
+};
+
+struct BackendInfo {
+  std::string name;         // as given to --backend
+  std::string description;  // one line, for --help
+  int priority = 0;         // the highest is the default
+  std::function<std::unique_ptr<Backend>()> create;
+};
+
+// Registers a backend at static-initialisation time.
+struct BackendRegistration {
+  BackendRegistration(std::string name, std::string description, int priority,
+                      std::function<std::unique_ptr<Backend>()> create);
+};
+
+// The registered backends, highest priority first (ties by name).
+std::vector<BackendInfo> registered_backends();
+// The name of the default backend (highest priority).
+std::string default_backend_name();
+
+}  // namespace atmosphere_render

@@ -1,0 +1,72 @@
+// Helpers shared by the atmosphere-render subcommands: exit codes, the
+// --preset/--params pair, strict parsing of sizes and wavelength lists, and range
+// checks whose messages name the flag, its value and what is valid.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "atmosphere/params.h"
+#include "atmosphere/result.h"
+
+namespace CLI {
+class App;
+}
+
+namespace atmosphere_render {
+
+// Exit codes.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;  // a failure at run time (e.g. the output cannot be written)
+constexpr int kExitUsage = 2;    // a bad flag, value, parameter file, preset, ...
+
+// A subcommand: its CLI11 app and what runs it once the command line is parsed.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+// --preset NAME | --params FILE (mutually exclusive; default: the earth preset).
+struct AtmosphereChoice {
+  std::string preset = "earth";
+  std::string params_file;
+};
+void add_atmosphere_options(CLI::App& app, AtmosphereChoice& choice);
+// The preset or the parsed and validated file; every error is a usage error.
+atmosphere::Result<atmosphere::AtmosphereParams> load_atmosphere(const AtmosphereChoice& choice);
+
+// "WxH" with positive decimal integers (no signs, spaces or other characters),
+// each at most kMaxImageSide.
+constexpr int kMaxImageSide = 16384;
+struct Size {
+  int width = 0;
+  int height = 0;
+};
+atmosphere::Result<Size> parse_size(const std::string& text, const std::string& flag);
+
+// A comma-separated list of wavelengths in nm, each in [360, 830], strictly
+// increasing, at least one.
+atmosphere::Result<std::vector<double>> parse_wavelength_list(const std::string& text,
+                                                              const std::string& flag);
+
+// `value` must be finite and in [lo, hi]; the message names the flag and unit.
+atmosphere::Status check_range(const std::string& flag, double value, double lo, double hi,
+                               const std::string& unit);
+// `value` must be finite and > 0.
+atmosphere::Status check_positive(const std::string& flag, double value, const std::string& unit);
+atmosphere::Status check_int_range(const std::string& flag, long long value, long long lo,
+                                   long long hi);
+
+// A number as "%g" would print it, e.g. 180 or 0.0001.
+std::string format_number(double value);
+
+// Comma-separated list, e.g. "a, b, c".
+std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
+
+// Prints "atmosphere-render <command>: error: <message>" to stderr and returns the
+// exit code (usage errors also get a pointer to --help).
+int usage_error(const std::string& command, const std::string& message);
+int runtime_error(const std::string& command, const std::string& message);
+
+}  // namespace atmosphere_render

@@ -1,0 +1,11 @@
+// The subcommands of atmosphere-render, one file each.
+#pragma once
+
+#include "cli_common.h"
+
+namespace atmosphere_render {
+
+Command add_render_command(CLI::App& parent);  // render_command.cpp
+Command add_probe_command(CLI::App& parent);   // probe_command.cpp
+
+}  // namespace atmosphere_render

@@ -1,0 +1,33 @@
+// atmosphere-render: renders and probes the atmosphere model from the command
+// line. Exit codes: 0 success, 1 failure at run time, 2 usage or parameter error.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  using namespace atmosphere_render;
+  CLI::App app{"atmosphere-render: physically based sky images and single-ray probes"};
+  app.require_subcommand(1);
+  const Command render = add_render_command(app);
+  const Command probe = add_probe_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "atmosphere-render: error: " << e.what() << "\n"
+              << "Run 'atmosphere-render [render|probe] --help' for the options.\n";
+    return kExitUsage;
+  }
+
+  try {
+    if (render.app->parsed()) return render.run();
+    if (probe.app->parsed()) return probe.run();
+  } catch (const std::exception& e) {
+    std::cerr << "atmosphere-render: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitUsage;
+}

@@ -1,0 +1,290 @@
+// `atmosphere-render render`: renders a view of the sky with a backend and writes
+// it as a PNG (tone-mapped sRGB, 8-bit) or a PFM (linear sRGB floats).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "atmosphere/camera.h"
+#include "atmosphere/image_io.h"
+#include "atmosphere/units.h"
+#include "backend.h"
+#include "cli_common.h"
+#include "commands.h"
+
+namespace atmosphere_render {
+namespace {
+
+using atmosphere::CameraModel;
+
+constexpr int kMaxWavelengthCount = 1000;
+
+struct RenderArgs {
+  AtmosphereChoice atmosphere;
+  double sun_elevation_deg = 10.0;
+  double sun_azimuth_deg = 0.0;
+  double altitude_m = 1.0;
+  std::string camera = "fisheye";
+  std::string size;  // empty: the camera's default
+  double fov_deg = 90.0;
+  double yaw_deg = 0.0;
+  double pitch_deg = 0.0;
+  double exposure = atmosphere::kDefaultExposure;
+  std::string backend;
+  int wavelengths = 0;
+  std::string output = "sky.png";
+
+  struct Entry {
+    BackendInfo info;
+    std::unique_ptr<Backend> backend;
+  };
+  std::vector<Entry> backends;
+};
+
+struct CameraChoice {
+  const char* name;
+  CameraModel model;
+  Size default_size;
+};
+constexpr CameraChoice kCameras[] = {
+    {"fisheye", CameraModel::kFisheye, {512, 512}},
+    {"perspective", CameraModel::kPerspective, {640, 360}},
+    {"equirect", CameraModel::kEquirect, {512, 256}},
+};
+
+std::string camera_names() {
+  std::vector<std::string> names;
+  for (const CameraChoice& c : kCameras) names.emplace_back(c.name);
+  return join(names);
+}
+
+std::string directory_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+bool ends_with_png(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png";
+}
+
+// A progress bar on stderr, drawn only when stderr is a terminal.
+class ProgressBar {
+ public:
+  ProgressBar() : enabled_(::isatty(STDERR_FILENO) != 0) {}
+  ~ProgressBar() { finish(); }
+  void update(double fraction) {
+    if (!enabled_) return;
+    const int percent = static_cast<int>(std::lround(100.0 * std::clamp(fraction, 0.0, 1.0)));
+    if (percent == last_percent_) return;
+    last_percent_ = percent;
+    constexpr int kWidth = 40;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr, "\rrendering [%s%s] %3d%%", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), percent);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+    drawn_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  int last_percent_ = -1;
+};
+
+int run_render(CLI::App& app, RenderArgs& args) {
+  const std::string cmd = "render";
+  auto usage = [&](const std::string& message) { return usage_error(cmd, message); };
+
+  // The camera and the size.
+  const CameraChoice* camera = nullptr;
+  for (const CameraChoice& c : kCameras) {
+    if (args.camera == c.name) camera = &c;
+  }
+  if (camera == nullptr) {
+    return usage("--camera: unknown camera '" + args.camera + "'; valid: " + camera_names());
+  }
+  Size size = camera->default_size;
+  if (!args.size.empty()) {
+    auto parsed = parse_size(args.size, "--size");
+    if (!parsed) return usage(parsed.message());
+    size = *parsed;
+  }
+
+  // Angles, altitude, exposure.
+  for (const atmosphere::Status& s : {
+           check_range("--sun-elevation", args.sun_elevation_deg, -90.0, 90.0, "degrees"),
+           check_range("--sun-azimuth", args.sun_azimuth_deg, -360.0, 360.0, "degrees"),
+           check_range("--altitude", args.altitude_m, 0.0, 1.0e9, "m"),
+           check_range("--yaw", args.yaw_deg, -360.0, 360.0, "degrees"),
+           check_range("--pitch", args.pitch_deg, -90.0, 90.0, "degrees"),
+           check_positive("--exposure", args.exposure, "exposure in cd^-1 m^2"),
+       }) {
+    if (!s) return usage(s.message());
+  }
+  if (!std::isfinite(args.fov_deg) || args.fov_deg <= 0.0 || args.fov_deg >= 180.0) {
+    return usage("--fov: " + format_number(args.fov_deg) +
+                 " is out of range; valid: (0, 180) degrees");
+  }
+
+  RenderOptions options;
+  options.exposure = args.exposure;
+  if (app.count("--wavelengths") > 0) {
+    const atmosphere::Status s =
+        check_int_range("--wavelengths", args.wavelengths, 1, kMaxWavelengthCount);
+    if (!s) return usage(s.message());
+    options.wavelengths = args.wavelengths;
+  }
+
+  // The backend.
+  Backend* backend = nullptr;
+  std::vector<std::string> backend_names;
+  for (RenderArgs::Entry& entry : args.backends) {
+    backend_names.push_back(entry.info.name);
+    if (entry.info.name == args.backend) backend = entry.backend.get();
+  }
+  if (backend == nullptr) {
+    return usage("--backend: unknown backend '" + args.backend +
+                 "'; valid: " + join(backend_names));
+  }
+  if (const atmosphere::Status s = backend->check_options(options); !s) {
+    return usage(s.message());
+  }
+
+  // The output name, then the atmosphere.
+  if (!atmosphere::has_image_file_extension(args.output)) {
+    return usage("-o: '" + args.output + "' has an unknown image file extension; valid: " +
+                 join(atmosphere::image_file_extensions()) + " (PNG: tone-mapped sRGB, " +
+                 "PFM: linear sRGB floats)");
+  }
+  auto params = load_atmosphere(args.atmosphere);
+  if (!params) return usage(params.message());
+
+  // Fail before a long render if the output cannot be written at all.
+  {
+    const std::string directory = directory_of(args.output);
+    struct stat info {};
+    if (::stat(directory.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
+      return runtime_error(cmd, "cannot write '" + args.output + "': the directory '" + directory +
+                                    "' does not exist");
+    }
+  }
+
+  if (camera->model == CameraModel::kFisheye) {
+    for (const char* flag : {"--fov", "--yaw", "--pitch"}) {
+      if (app.count(flag) > 0)
+        std::cerr << "note: " << flag << " is ignored by the fisheye camera\n";
+    }
+  } else if (camera->model == CameraModel::kEquirect) {
+    for (const char* flag : {"--fov", "--pitch"}) {
+      if (app.count(flag) > 0)
+        std::cerr << "note: " << flag << " is ignored by the equirect camera\n";
+    }
+  }
+
+  atmosphere::SkyView view;
+  view.camera.model = camera->model;
+  view.camera.width = size.width;
+  view.camera.height = size.height;
+  view.camera.fov_rad = atmosphere::radians(args.fov_deg);
+  view.camera.yaw_rad = atmosphere::radians(args.yaw_deg);
+  view.camera.pitch_rad = atmosphere::radians(args.pitch_deg);
+  view.altitude_m = args.altitude_m;
+  view.sun_elevation_rad = atmosphere::radians(args.sun_elevation_deg);
+  view.sun_azimuth_rad = atmosphere::radians(args.sun_azimuth_deg);
+
+  ProgressBar bar;
+  options.progress = [&bar](double fraction) { bar.update(fraction); };
+  const auto start = std::chrono::steady_clock::now();
+  auto rendered = backend->render(*params, view, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  bar.finish();
+  if (!rendered) return runtime_error(cmd, "backend '" + args.backend + "': " + rendered.message());
+
+  const RenderOutput& out = *rendered;
+  const bool png = ends_with_png(args.output);
+  const atmosphere::Status written =
+      png && out.srgb8 ? atmosphere::write_png(args.output, *out.srgb8)
+                       : atmosphere::write_image(args.output, out.image, args.exposure);
+  if (!written) return runtime_error(cmd, written.message());
+
+  char timing[64];
+  std::snprintf(timing, sizeof timing, "%.2f s", seconds);
+  std::cout << args.output << ": " << size.width << "x" << size.height << " " << camera->name
+            << ", backend " << args.backend;
+  if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
+  std::cout << ", " << timing << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& parent) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* app = parent.add_subcommand("render", "Render a view of the sky to an image file");
+
+  add_atmosphere_options(*app, args->atmosphere);
+  app->add_option("--sun-elevation", args->sun_elevation_deg,
+                  "Sun elevation above the horizon, degrees [-90, 90]")
+      ->capture_default_str();
+  app->add_option("--sun-azimuth", args->sun_azimuth_deg,
+                  "Sun azimuth, degrees (from +x toward +y)")
+      ->capture_default_str();
+  app->add_option("--altitude", args->altitude_m, "Camera altitude above the ground, m")
+      ->capture_default_str();
+  app->add_option("--camera", args->camera, "Camera: " + camera_names())->capture_default_str();
+  app->add_option("--size", args->size,
+                  "Image size WxH in pixels (default: 512x512 fisheye, 640x360 perspective, "
+                  "512x256 equirect)");
+  app->add_option("--fov", args->fov_deg, "Horizontal field of view, degrees (perspective)")
+      ->capture_default_str();
+  app->add_option("--yaw", args->yaw_deg,
+                  "Azimuth of the view's centre, degrees (perspective, equirect)")
+      ->capture_default_str();
+  app->add_option("--pitch", args->pitch_deg,
+                  "Elevation of the view's centre, degrees "
+                  "(perspective)")
+      ->capture_default_str();
+  app->add_option("--exposure", args->exposure,
+                  "Exposure for the PNG tone map 1 - exp(-exposure * L), cd^-1 m^2")
+      ->capture_default_str();
+
+  args->backend = default_backend_name();
+  std::string backend_help = "Render backend:";
+  for (const BackendInfo& info : registered_backends()) {
+    backend_help += "\n  " + info.name + ": " + info.description;
+    args->backends.push_back({info, info.create()});
+  }
+  app->add_option("--backend", args->backend, backend_help)->capture_default_str();
+  app->add_option("--wavelengths", args->wavelengths,
+                  "Number of wavelengths, uniform over 360-830 nm (spectral backends; "
+                  "default: the backend's, 48 for the reference)");
+  app->add_option("-o,--output", args->output,
+                  "Output file: .png (tone-mapped sRGB, 8-bit) or .pfm (linear sRGB, cd m^-2, "
+                  "32-bit float)")
+      ->capture_default_str();
+  for (RenderArgs::Entry& entry : args->backends) entry.backend->add_options(*app);
+
+  return Command{app, [app, args] { return run_render(*app, *args); }};
+}
+
+}  // namespace atmosphere_render

@@ -1,0 +1,170 @@
+// `atmosphere-render probe`: one JSON object with every key, arrays of matching
+// lengths, transmittance = exp(-optical depth), a zenith transmittance that
+// matches the closed form, and exit code 2 for bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "atmosphere/colour.h"
+#include "support/run_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using atmosphere_test::CommandResult;
+using atmosphere_test::shell_quote;
+using nlohmann::json;
+
+const std::string kExe = ATMOSPHERE_RENDER_EXE;
+
+class CliProbe : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (kExe.empty()) GTEST_SKIP() << "atmosphere-render is not built";
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = (fs::path(ATMOSPHERE_TEST_OUTPUT_DIR) / "cli_probe" / info->name()).string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  CommandResult probe(const std::string& args) {
+    return atmosphere_test::run_command(shell_quote(kExe) + " probe " + args, dir_ + ".scratch");
+  }
+
+  // Runs a probe that must succeed and returns its parsed output.
+  json probe_json(const std::string& args) {
+    const CommandResult r = probe(args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    json j = json::parse(r.out, nullptr, /*allow_exceptions=*/false);
+    EXPECT_FALSE(j.is_discarded()) << "not JSON:\n" << r.out;
+    return j;
+  }
+
+  std::string dir_;
+};
+
+const char* const kArrayKeys[] = {"wavelengths_nm", "optical_depth", "transmittance", "radiance"};
+
+void expect_well_formed(const json& j, size_t wavelengths) {
+  ASSERT_TRUE(j.is_object());
+  for (const char* key : kArrayKeys) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    ASSERT_TRUE(j[key].is_array()) << key;
+    EXPECT_EQ(j[key].size(), wavelengths) << key;
+    for (const json& v : j[key]) ASSERT_TRUE(v.is_number()) << key << ": " << v;
+  }
+  for (const char* key : {"xyz", "srgb_linear"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    ASSERT_TRUE(j[key].is_array()) << key;
+    ASSERT_EQ(j[key].size(), 3u) << key;
+    for (const json& v : j[key]) ASSERT_TRUE(v.is_number()) << key;
+  }
+  ASSERT_TRUE(j.contains("luminance_cd_m2") && j["luminance_cd_m2"].is_number());
+  ASSERT_TRUE(j.contains("meets_ground") && j["meets_ground"].is_boolean());
+
+  for (size_t i = 0; i < wavelengths; ++i) {
+    const double tau = j["optical_depth"][i];
+    const double t = j["transmittance"][i];
+    EXPECT_GE(tau, 0.0);
+    // The JSON carries doubles to round-trip precision.
+    EXPECT_NEAR(t, std::exp(-tau), 1e-14 * std::max(1.0, t)) << "at index " << i;
+    EXPECT_GE(double(j["radiance"][i]), 0.0);
+  }
+  // Luminance is Y, and linear sRGB has the same luminance.
+  const double y = j["luminance_cd_m2"];
+  EXPECT_DOUBLE_EQ(y, double(j["xyz"][1]));
+  const glm::dvec3 rgb(j["srgb_linear"][0], j["srgb_linear"][1], j["srgb_linear"][2]);
+  EXPECT_NEAR(atmosphere::luminance_of_linear_srgb(rgb), y, 1e-6 * std::max(1.0, y));
+}
+
+TEST_F(CliProbe, ThreeWavelengthsGiveEveryKey) {
+  const json j = probe_json("--wavelengths 400,550,700 --view-zenith 45 --sun-zenith 60");
+  expect_well_formed(j, 3);
+  EXPECT_EQ(j["wavelengths_nm"], json::array({400.0, 550.0, 700.0}));
+  EXPECT_FALSE(bool(j["meets_ground"]));
+  // A daylit sky: thousands of cd m^-2, bluer than it is red.
+  EXPECT_GT(double(j["luminance_cd_m2"]), 100.0);
+  EXPECT_GT(double(j["radiance"][0]), double(j["radiance"][2]));
+}
+
+TEST_F(CliProbe, DefaultIsTheReferences48Wavelengths) {
+  const json j = probe_json("");
+  expect_well_formed(j, 48);
+  EXPECT_DOUBLE_EQ(double(j["wavelengths_nm"][0]), 360.0);
+  EXPECT_DOUBLE_EQ(double(j["wavelengths_nm"][47]), 830.0);
+}
+
+TEST_F(CliProbe, ZenithTransmittanceAt550nm) {
+  // Rayleigh only: tau = beta H (1 - exp(-(top - bottom) / H)) with
+  // beta = 1.24062e-6 (0.55)^-4 /m, H = 8 km, 60 km of atmosphere.
+  const double beta = 1.24062e-6 * std::pow(0.55, -4.0);
+  const double tau = beta * 8000.0 * (1.0 - std::exp(-60000.0 / 8000.0));
+  const json rayleigh =
+      probe_json("--preset earth-rayleigh-only --altitude 0 --view-zenith 0 --wavelengths 550");
+  expect_well_formed(rayleigh, 1);
+  EXPECT_NEAR(double(rayleigh["optical_depth"][0]), tau, 1e-3 * tau);
+
+  // The full earth preset adds aerosols (4.44e-6 /m x 1.2 km = 0.0053) and ozone
+  // (about 0.03 at 550 nm): a clear-sky zenith transmittance of about 0.87.
+  const json earth = probe_json("--altitude 0 --view-zenith 0 --wavelengths 550");
+  const double t = earth["transmittance"][0];
+  EXPECT_GT(t, 0.84);
+  EXPECT_LT(t, std::exp(-tau));
+}
+
+TEST_F(CliProbe, ADownwardRayMeetsTheGround) {
+  const json j = probe_json("--altitude 1000 --view-zenith 120 --wavelengths 450,550,650");
+  expect_well_formed(j, 3);
+  EXPECT_TRUE(bool(j["meets_ground"]));
+  // About 2 km of air down to the ground: a high transmittance, not zero.
+  EXPECT_GT(double(j["transmittance"][1]), 0.9);
+  EXPECT_GT(double(j["luminance_cd_m2"]), 0.0);  // the lit ground and the air in front
+}
+
+TEST_F(CliProbe, AParamsFileIsUsed) {
+  {
+    std::ofstream file(dir_ + "/vacuum.json");
+    file << R"({"bottom_radius_m": 6360000, "top_radius_m": 6420000})";
+  }
+  const json j =
+      probe_json("--params " + shell_quote(dir_ + "/vacuum.json") + " --wavelengths 500,600");
+  expect_well_formed(j, 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(double(j["optical_depth"][i]), 0.0);  // nothing to scatter or absorb
+    EXPECT_EQ(double(j["radiance"][i]), 0.0);
+  }
+}
+
+TEST_F(CliProbe, BadInputExitsWith2) {
+  {
+    std::ofstream file(dir_ + "/typo.json");
+    file << R"({"bottom_radius_m": 6360000, "top_radiu_m": 6420000})";
+  }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--no-such-flag", "--no-such-flag"},
+      {"--wavelengths 400,abc", "abc"},
+      {"--wavelengths 700,400", "increasing"},
+      {"--wavelengths 550,550", "increasing"},
+      {"--wavelengths 100", "360"},
+      {"--wavelengths 400,,500", "--wavelengths"},
+      {"--wavelengths ''", "--wavelengths"},
+      {"--preset mars", "earth"},
+      {"--params " + shell_quote(dir_ + "/typo.json"), "top_radiu_m"},
+      {"--view-zenith 181", "--view-zenith"},
+      {"--sun-zenith abc", "--sun-zenith"},
+      {"--altitude -5", "--altitude"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CommandResult r = probe(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+  }
+}
+
+}  // namespace
