@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/glm.hpp>
 
 #define ATMOSPHERE_CPP 1
@@ -55,8 +54,7 @@ struct sampler2DArray {  // NOLINT: named as GLSL names it
 // texel is repeated. Computed in float, as the GPU does (GPUs may use fewer bits
 // for the blend weights; llvmpipe uses float).
 inline vec4 texture(const sampler2DArray& sampler, const vec3& uvw) {
-  if (sampler.data == nullptr || sampler.width <= 0 || sampler.height <= 0 ||
-      sampler.layers <= 0) {
+  if (sampler.data == nullptr || sampler.width <= 0 || sampler.height <= 0 || sampler.layers <= 0) {
     return vec4(0.0f);
   }
   const int layer = std::clamp(static_cast<int>(std::floor(uvw.z + 0.5f)), 0, sampler.layers - 1);

@@ -24,3 +24,48 @@ namespace {  // NOLINT(google-build-namespaces): see above
 
 }  // namespace
 }  // namespace atmosphere::shader
+
+#include "atmosphere/shader_atmosphere.h"
+
+namespace atmosphere::shader {
+namespace {  // NOLINT(google-build-namespaces)
+
+// The public plain-float ShaderAtmosphere as the shader structs (the uniforms'
+// C++ twins).
+inline DensityProfile to_shader(const ShaderDensityProfile& p) {
+  DensityProfile out;
+  out.type = p.type;
+  out.scale_height = p.scale_height;
+  out.center = p.center;
+  out.half_width = p.half_width;
+  return out;
+}
+
+inline AtmosphereParameters to_shader(const ShaderAtmosphere& a) {
+  AtmosphereParameters out;
+  out.bottom_radius = a.bottom_radius;
+  out.top_radius = a.top_radius;
+  out.rayleigh_density = to_shader(a.rayleigh_density);
+  out.mie_density = to_shader(a.mie_density);
+  out.ozone_density = to_shader(a.ozone_density);
+  out.mie_phase_model = a.mie_phase_model;
+  out.mie_g = a.mie_g;
+  out.sun_angular_radius = a.sun_angular_radius;
+  out.transmittance_width = a.transmittance_width;
+  out.transmittance_height = a.transmittance_height;
+  return out;
+}
+
+inline AtmosphereBand to_shader(const ShaderBand& b) {
+  AtmosphereBand out;
+  out.rayleigh_scattering = b.rayleigh_scattering;
+  out.mie_scattering = b.mie_scattering;
+  out.mie_extinction = b.mie_extinction;
+  out.ozone_absorption = b.ozone_absorption;
+  out.solar_irradiance = b.solar_irradiance;
+  out.ground_albedo = b.ground_albedo;
+  return out;
+}
+
+}  // namespace
+}  // namespace atmosphere::shader
