@@ -33,14 +33,17 @@ namespace atmosphere {
 // optical depth over tests/test_transmittance_table.cpp's dense (r, mu) grid;
 // tests/benchmarks/bench_transmittance_table prints the full sweep). Rays that do
 // not meet the ground, max / mean relative error of T:
-//     256 x 64: 3.1e-3 / 1.6e-4    512 x 128: 1.8e-3 / 5.0e-5
-//    256 x 256: 1.7e-3 / 6.3e-5    512 x 192: 6.8e-4 / 4.4e-5
-//    512 x 256: 5.7e-4 / 4.2e-5 (default)   1024 x 256: 5.4e-4 / 3.8e-5
+//     128 x 32: 1.9e-2 / 6.5e-4     256 x 64: 8.3e-3 / 1.7e-4
+//    256 x 128: 1.9e-3 / 7.0e-5    512 x 128: 1.8e-3 / 5.1e-5
+//    256 x 256: 1.7e-3 / 6.3e-5    512 x 192: 6.9e-4 / 4.4e-5
+//    512 x 256: 5.7e-4 / 4.2e-5 (default)   1024 x 256: 5.4e-4 / 3.9e-5
+// (Bruneton's original mapping, without the horizon warp, gave 1.9e-2 at 256 x 64
+// on a coarser grid.)
 // Below 256 rows the worst error sits where a ray's perigee crosses the kinks of
 // the ozone tent (10, 25, 40 km), which only more rows resolve; past 512 x 256 the
 // quadrature and the float rounding of the inputs dominate. 512 x 256 is the
 // smallest size measured with a 2x margin under max 1e-3: 2 MiB per layer (24 MiB
-// for 48 wavelengths) and ~1 s to build on two cores. 125 quadrature intervals
+// for 48 wavelengths) and 0.6-1.2 s to build on two (shared) cores. 125 quadrature intervals
 // raise the max by ~4e-4; 1000 gain < 1e-4.
 constexpr int kDefaultTransmittanceWidth = 512;   // u: view zenith cosine
 constexpr int kDefaultTransmittanceHeight = 256;  // v: altitude
