@@ -16,6 +16,7 @@
 #include "atmosphere/phase.h"
 #include "atmosphere/profile.h"
 #include "atmosphere/shader_atmosphere.h"
+#include "atmosphere/transmittance_table.h"
 #include "atmosphere/units.h"
 #include "shader_functions.h"
 
@@ -386,6 +387,96 @@ TEST(ShaderFunctions, ColumnDensityMatchesDoublePrecisionQuadrature) {
       EXPECT_NEAR(c.z, expected.ozone_m, 2e-4 * expected.ozone_m + 1e-3) << r << " " << mu;
     }
   }
+}
+
+// The table lookups and the single-scattering march on a real table.
+struct TableFixture {
+  ShaderAtmosphere shader_atmosphere;
+  sh::AtmosphereParameters atmosphere;
+  sh::AtmosphereBand band;
+  TransmittanceTable table;
+  sh::sampler2DArray sampler;
+  TableFixture() {
+    table = build_transmittance_table(earth_preset(), rgb_wavelengths_nm()).value();
+    shader_atmosphere =
+        make_shader_atmosphere(earth_preset(), rgb_wavelengths_nm(), table.width, table.height);
+    atmosphere = sh::to_shader(shader_atmosphere);
+    band = sh::to_shader(shader_atmosphere.bands[0]);
+    sampler = {table.data.data(), table.width, table.height, table.layers};
+  }
+};
+
+TEST(ShaderFunctions, TransmittanceIsMultiplicativeAlongARay) {
+  const TableFixture f;
+  for (float mu : {0.8f, 0.05f, -0.2f}) {
+    const float r = f.atmosphere.bottom_radius + 2000.0f;
+    const bool ground = sh::ray_intersects_ground(f.atmosphere, r, mu);
+    const float d = 0.5f * sh::distance_to_nearest_atmosphere_boundary(f.atmosphere, r, mu, ground);
+    const float d1 = 0.4f * d;
+    const float r1 = sh::radius_at_distance(r, mu, d1);
+    const float mu1 = sh::cosine_at_distance(r, mu, 1.0f, d1, r1);
+    const sh::vec4 whole = sh::get_transmittance(f.atmosphere, f.sampler, 0, r, mu, d, ground);
+    const sh::vec4 parts =
+        sh::get_transmittance(f.atmosphere, f.sampler, 0, r, mu, d1, ground) *
+        sh::get_transmittance(f.atmosphere, f.sampler, 0, r1, mu1, d - d1, ground);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(parts[c], whole[c], 2e-3 * whole[c]) << mu << " " << c;
+  }
+}
+
+TEST(ShaderFunctions, SingleScatteringWithTableMatchesShadowMarch) {
+  const TableFixture f;
+  const float r = f.atmosphere.bottom_radius + 100.0f;
+  for (float mu : {0.9f, 0.3f, 0.02f}) {
+    for (float mu_s : {0.7f, 0.1f}) {
+      const float nu = mu * mu_s + std::sqrt((1.0f - mu * mu) * (1.0f - mu_s * mu_s));
+      const float length = sh::distance_to_top_atmosphere_boundary(f.atmosphere, r, mu);
+      sh::vec4 rt, mt, rs, ms;
+      sh::compute_single_scattering(f.atmosphere, f.band, f.sampler, 0, r, mu, mu_s, nu, length, 64,
+                                    false, 0, rt, mt);
+      sh::compute_single_scattering(f.atmosphere, f.band, f.sampler, 0, r, mu, mu_s, nu, length, 64,
+                                    true, 256, rs, ms);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_GT(rt[c], 0.0f);
+        // The sun is well above the horizon at every sample, so the table's
+        // transmittance (max error ~1e-3) and the marched one agree to that.
+        EXPECT_NEAR(rt[c], rs[c], 2e-3f * rs[c]) << mu << " " << mu_s << " " << c;
+        EXPECT_NEAR(mt[c], ms[c], 2e-3f * ms[c]) << mu << " " << mu_s << " " << c;
+      }
+      EXPECT_EQ(rt[3], 0.0f);  // the unused lane
+    }
+  }
+}
+
+TEST(ShaderFunctions, GroundAndSunDisk) {
+  const TableFixture f;
+  const float r = f.atmosphere.bottom_radius + 1000.0f;
+  // Looking up: no ground; looking down: albedo / pi * E * T * mu_s * T_view.
+  EXPECT_EQ(sh::compute_ground_radiance(f.atmosphere, f.band, f.sampler, 0, r, 0.5f, 0.5f, 0.5f),
+            sh::vec4(0.0f));
+  const sh::vec4 ground =
+      sh::compute_ground_radiance(f.atmosphere, f.band, f.sampler, 0, r, -1.0f, 1.0f, -1.0f);
+  const sh::vec4 sun_at_ground = sh::get_transmittance_to_top_atmosphere_boundary(
+      f.atmosphere, f.sampler, 0, f.atmosphere.bottom_radius, 1.0f);
+  const sh::vec4 view = sh::get_transmittance(f.atmosphere, f.sampler, 0, r, -1.0f, 1000.0f, true);
+  for (int c = 0; c < 3; ++c) {
+    const float expected = f.band.ground_albedo[c] / static_cast<float>(kPi) *
+                           f.band.solar_irradiance[c] * sun_at_ground[c] * view[c];
+    EXPECT_NEAR(ground[c], expected, 1e-5f * expected);
+  }
+  // The sun disk: E / (pi alpha^2) * T inside the disk, nothing outside.
+  const float alpha = f.atmosphere.sun_angular_radius;
+  const sh::vec4 disk =
+      sh::compute_sun_disk_radiance(f.atmosphere, f.band, f.sampler, 0, r, 0.5f, 1.0f);
+  const sh::vec4 t =
+      sh::get_transmittance_to_top_atmosphere_boundary(f.atmosphere, f.sampler, 0, r, 0.5f);
+  for (int c = 0; c < 3; ++c) {
+    const float expected =
+        f.band.solar_irradiance[c] / (static_cast<float>(kPi) * alpha * alpha) * t[c];
+    EXPECT_NEAR(disk[c], expected, 1e-5f * expected);
+  }
+  EXPECT_EQ(sh::compute_sun_disk_radiance(f.atmosphere, f.band, f.sampler, 0, r, 0.5f,
+                                          std::cos(2.0f * alpha)),
+            sh::vec4(0.0f));
 }
 
 }  // namespace
