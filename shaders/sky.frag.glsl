@@ -41,6 +41,10 @@ uniform float u_exposure;   // cd^-1 m^2
 
 out vec4 frag_colour;
 
+// Segments of the view ray (see main); u_view_samples is the total number of
+// trapezoid intervals, split evenly between them.
+const int kViewSegments = 8;
+
 // camera.h's view_direction for image position (x, y) in pixels from the top-left
 // corner. Returns false outside a fisheye's circle.
 bool view_direction(vec2 pixel, out vec3 direction) {
@@ -119,21 +123,58 @@ void main() {
   } else {
     bool meets_ground = ray_intersects_ground(u_atmosphere, r, mu);
     float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, meets_ground);
-    for (int k = 0; k < ATMOSPHERE_BANDS; ++k) {
-      vec4 rayleigh;
-      vec4 mie;
-      compute_single_scattering(u_atmosphere, u_bands[k], u_transmittance, k, r, mu, mu_s, nu,
-                                distance, u_view_samples, u_shadow_march, u_shadow_samples,
-                                rayleigh, mie);
-      vec4 l = rayleigh + mie;
+    // The view ray is integrated in segments, each by the shared (uniform
+    // trapezoid) single-scattering march from its own start, attenuated by the
+    // transmittance from the camera to that start. The segments crowd around the
+    // ray's lowest point (its perigee, t_p = -r mu, clamped to the ray), where
+    // every density profile peaks: the ray is split there, and each part of
+    // length l gets boundaries at t_p +- l (k / K)^2, like the table's quadrature.
+    // A uniform march would need ~8x the samples for the same error on a zenith
+    // ray from the ground through the 1.2 km aerosol layer (trapezoid error
+    // h^2 / (12 H^2) per scale height H).
+    int segments = min(kViewSegments, u_view_samples);
+    int samples_per_segment = max(u_view_samples / segments, 1);
+    float t_p = clamp(-r * mu, 0.0f, distance);
+    for (int part = 0; part < 2; ++part) {
+      float part_length = part == 0 ? distance - t_p : t_p;
+      if (part_length <= 0.0f) continue;
+      float direction = part == 0 ? 1.0f : -1.0f;
+      // Both parts present: half the segments each.
+      int part_segments = (t_p > 0.0f && t_p < distance) ? max(segments / 2, 1) : segments;
+      for (int k = 0; k < part_segments; ++k) {
+        float s0 = float(k) / float(part_segments);
+        float s1 = float(k + 1) / float(part_segments);
+        float a = t_p + direction * part_length * s0 * s0;
+        float b = t_p + direction * part_length * s1 * s1;
+        float t0 = min(a, b);
+        float length = abs(b - a);
+        float r0 = clamp_radius(u_atmosphere, radius_at_distance(r, mu, t0));
+        float mu0 = cosine_at_distance(r, mu, 1.0f, t0, r0);
+        float mu_s0 = cosine_at_distance(r, mu_s, nu, t0, r0);
+        for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
+          vec4 rayleigh;
+          vec4 mie;
+          compute_single_scattering(u_atmosphere, u_bands[band], u_transmittance, band, r0, mu0,
+                                    mu_s0, nu, length, samples_per_segment, u_shadow_march,
+                                    u_shadow_samples, rayleigh, mie);
+          vec4 l = (rayleigh + mie) * get_transmittance(u_atmosphere, u_transmittance, band, r,
+                                                        mu, t0, meets_ground);
+          rgb += vec3(dot(u_weight_r[band], l), dot(u_weight_g[band], l),
+                      dot(u_weight_b[band], l));
+        }
+      }
+    }
+    for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
+      vec4 l = vec4(0.0f);
       if (u_ground) {
-        l += compute_ground_radiance(u_atmosphere, u_bands[k], u_transmittance, k, r, mu, mu_s,
-                                     nu);
+        l += compute_ground_radiance(u_atmosphere, u_bands[band], u_transmittance, band, r, mu,
+                                     mu_s, nu);
       }
       if (u_sun_disk) {
-        l += compute_sun_disk_radiance(u_atmosphere, u_bands[k], u_transmittance, k, r, mu, nu);
+        l += compute_sun_disk_radiance(u_atmosphere, u_bands[band], u_transmittance, band, r, mu,
+                                       nu);
       }
-      rgb += vec3(dot(u_weight_r[k], l), dot(u_weight_g[k], l), dot(u_weight_b[k], l));
+      rgb += vec3(dot(u_weight_r[band], l), dot(u_weight_g[band], l), dot(u_weight_b[band], l));
     }
   }
   if (u_output == 1) {

@@ -10,7 +10,7 @@
 //       [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
 //   if (!renderer) { log(renderer.message()); ... }
 //   renderer->set_atmosphere(atmosphere::earth_preset());
-//   renderer->set_colour(atmosphere::ColourSettings::spectral(16));
+//   renderer->set_colour(atmosphere::ColourSettings::spectral(24));
 //   ...every frame, with the renderer's context current:
 //   renderer->draw(view, {framebuffer, {0, 0, width, height}}, options);
 //
@@ -78,9 +78,11 @@ struct ColourSettings {
   static ColourSettings rgb();
   static ColourSettings spectral(int count = kDefaultSpectralWavelengths);
 
-  // The default of spectral(): its luminance error against the 48-wavelength
-  // reference is measured in tests/test_gpu_vs_reference.cpp.
-  static constexpr int kDefaultSpectralWavelengths = 16;
+  // The default of spectral(): the fewest uniform wavelengths that meet mean <= 1%
+  // and p99 <= 3% relative luminance error against the 48-wavelength reference over
+  // the view suite of tests/test_gpu_vs_reference.cpp (measured worst cases at
+  // 32 px: 12 -> 1.3% / 5.8%, 16 -> 1.4% / 3.3%, 24 -> 0.40% / 1.4%).
+  static constexpr int kDefaultSpectralWavelengths = 24;
   static constexpr int kMaxWavelengths = 64;
 };
 

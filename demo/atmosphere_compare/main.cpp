@@ -1,0 +1,177 @@
+// atmosphere-compare: renders a suite of views on the GPU (OSMesa) and with the
+// double-precision reference, and prints their differences as a table: mean,
+// p99 and max relative luminance error and CIEDE2000 (tone-mapped at an exposure
+// that puts the reference's mean luminance at 1/2). The same comparison as
+// tests/test_gpu_vs_reference.cpp, at any size.
+//
+//   atmosphere-compare [--size 128] [--equirect-size 256x128] [--gpu-wavelengths 16]
+//                      [--mode spectral|rgb|both] [--shadow table|march]
+//                      [--view-samples 32] [--reference-wavelengths 48]
+//                      [--reference-view-samples 256] [--preset earth]
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "atmosphere/headless.h"
+#include "atmosphere/image_compare.h"
+#include "atmosphere/params.h"
+#include "atmosphere/reference.h"
+#include "atmosphere/renderer.h"
+#include "atmosphere/units.h"
+
+namespace {
+
+using namespace atmosphere;
+
+bool parse_size(const std::string& text, int* w, int* h) {
+  return std::sscanf(text.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Compare the GPU sky with the reference integrator over a suite of views"};
+  int fisheye_size = 64;
+  std::string equirect_size = "128x64";
+  int gpu_wavelengths = ColourSettings::kDefaultSpectralWavelengths;
+  std::string mode = "both";
+  std::string shadow = "table";
+  int view_samples = DrawOptions{}.view_samples;
+  int reference_wavelengths = 48;
+  int reference_view_samples = ReferenceOptions{}.view_samples;
+  int reference_shadow_samples = ReferenceOptions{}.shadow_samples;
+  std::string preset_name = "earth";
+  std::vector<double> elevations = {-4, 2, 10, 30, 60, 90};
+  std::vector<double> altitudes = {0, 1000, 10000, 60000, 100000};
+  app.add_option("--size", fisheye_size, "Fisheye size (square), pixels")->capture_default_str();
+  app.add_option("--equirect-size", equirect_size, "Equirect size WxH")->capture_default_str();
+  app.add_option("--gpu-wavelengths", gpu_wavelengths, "Spectral mode wavelengths")
+      ->capture_default_str();
+  app.add_option("--mode", mode, "spectral, rgb or both")
+      ->check(CLI::IsMember({"spectral", "rgb", "both"}))
+      ->capture_default_str();
+  app.add_option("--shadow", shadow, "table or march")
+      ->check(CLI::IsMember({"table", "march"}))
+      ->capture_default_str();
+  app.add_option("--view-samples", view_samples, "GPU view-ray samples")->capture_default_str();
+  app.add_option("--reference-wavelengths", reference_wavelengths)->capture_default_str();
+  app.add_option("--reference-view-samples", reference_view_samples)->capture_default_str();
+  app.add_option("--reference-shadow-samples", reference_shadow_samples)->capture_default_str();
+  app.add_option("--preset", preset_name)->capture_default_str();
+  app.add_option("--elevations", elevations, "Sun elevations, degrees")->capture_default_str();
+  app.add_option("--altitudes", altitudes, "Camera altitudes, m")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  int eq_w = 0;
+  int eq_h = 0;
+  if (!parse_size(equirect_size, &eq_w, &eq_h)) {
+    std::fprintf(stderr, "atmosphere-compare: --equirect-size must be WxH, got %s\n",
+                 equirect_size.c_str());
+    return 2;
+  }
+  Result<AtmosphereParams> params = preset(preset_name);
+  if (!params) {
+    std::fprintf(stderr, "atmosphere-compare: %s\n", params.message().c_str());
+    return 2;
+  }
+  Result<HeadlessContext> context = HeadlessContext::create();
+  if (!context) {
+    std::fprintf(stderr, "atmosphere-compare: %s\n", context.message().c_str());
+    return 1;
+  }
+  std::vector<std::pair<std::string, ColourSettings>> modes;
+  if (mode != "rgb")
+    modes.emplace_back("spectral" + std::to_string(gpu_wavelengths),
+                       ColourSettings::spectral(gpu_wavelengths));
+  if (mode != "spectral") modes.emplace_back("rgb", ColourSettings::rgb());
+
+  std::vector<SkyRenderer> renderers;
+  for (const auto& m : modes) {
+    Result<SkyRenderer> r = SkyRenderer::create(context->loader());
+    if (!r) {
+      std::fprintf(stderr, "atmosphere-compare: %s\n", r.message().c_str());
+      return 1;
+    }
+    (void)r.value().set_atmosphere(*params);
+    if (Status s = r.value().set_colour(m.second); !s) {
+      std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
+      return 2;
+    }
+    renderers.push_back(std::move(r).value());
+  }
+  ReferenceOptions reference_options;
+  reference_options.wavelengths_nm = uniform_wavelengths(reference_wavelengths);
+  reference_options.view_samples = reference_view_samples;
+  reference_options.shadow_samples = reference_shadow_samples;
+  const ReferenceIntegrator reference(*params, reference_options);
+  DrawOptions draw;
+  draw.view_samples = view_samples;
+  draw.shadow = shadow == "march" ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
+
+  std::printf(
+      "GPU (%s) vs reference (%d wavelengths, %d view / %d shadow samples), preset %s, "
+      "GPU view samples %d, shadow %s\n",
+      context->description().c_str(), reference_wavelengths, reference_view_samples,
+      reference_shadow_samples, preset_name.c_str(), view_samples, shadow.c_str());
+  std::printf("%-9s %9s %6s %-11s %9s %9s %9s %8s %8s %8s\n", "camera", "alt_m", "sun", "mode",
+              "mean_dL", "p99_dL", "max_dL", "mean_dE", "p99_dE", "max_dE");
+  struct Worst {
+    double mean = 0, p99 = 0, de_mean = 0, de_p99 = 0;
+  };
+  std::vector<Worst> worst(modes.size());
+  const auto begin = std::chrono::steady_clock::now();
+  for (CameraModel model : {CameraModel::kFisheye, CameraModel::kEquirect}) {
+    for (double altitude : altitudes) {
+      for (double elevation : elevations) {
+        SkyView view;
+        view.camera.model = model;
+        view.camera.width = model == CameraModel::kFisheye ? fisheye_size : eq_w;
+        view.camera.height = model == CameraModel::kFisheye ? fisheye_size : eq_h;
+        view.altitude_m = altitude;
+        view.sun_elevation_rad = radians(elevation);
+        view.sun_azimuth_rad = radians(30.0);
+        const Image ref = reference.render(view);
+        Result<OffscreenTarget> target =
+            OffscreenTarget::create(context->loader(), view.camera.width, view.camera.height);
+        if (!target) {
+          std::fprintf(stderr, "atmosphere-compare: %s\n", target.message().c_str());
+          return 1;
+        }
+        for (size_t m = 0; m < modes.size(); ++m) {
+          target->clear(0.0f);
+          if (Status s = renderers[m].draw(view, target->draw_target(), draw); !s) {
+            std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
+            return 1;
+          }
+          Result<Image> gpu = target->read();
+          if (!gpu) {
+            std::fprintf(stderr, "atmosphere-compare: %s\n", gpu.message().c_str());
+            return 1;
+          }
+          const ImageDifference d = compare_images(*gpu, ref);
+          std::printf("%-9s %9.0f %6.1f %-11s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
+                      model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,
+                      modes[m].first.c_str(), 100 * d.mean_relative_luminance_error,
+                      100 * d.p99_relative_luminance_error, 100 * d.max_relative_luminance_error,
+                      d.mean_delta_e2000, d.p99_delta_e2000, d.max_delta_e2000);
+          Worst& w = worst[m];
+          w.mean = std::max(w.mean, d.mean_relative_luminance_error);
+          w.p99 = std::max(w.p99, d.p99_relative_luminance_error);
+          w.de_mean = std::max(w.de_mean, d.mean_delta_e2000);
+          w.de_p99 = std::max(w.de_p99, d.p99_delta_e2000);
+        }
+        std::fflush(stdout);
+      }
+    }
+  }
+  for (size_t m = 0; m < modes.size(); ++m) {
+    std::printf("worst %-11s mean_dL %.3f%%  p99_dL %.3f%%  mean_dE %.3f  p99_dE %.3f\n",
+                modes[m].first.c_str(), 100 * worst[m].mean, 100 * worst[m].p99, worst[m].de_mean,
+                worst[m].de_p99);
+  }
+  std::printf("total %.1f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+  return 0;
+}
