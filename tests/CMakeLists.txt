@@ -37,3 +37,11 @@ foreach(source ${ATMOSPHERE_TEST_SOURCES})
 endforeach()
 
 add_subdirectory(benchmarks)
+
+# Formatting is part of the tests where clang-format is installed.
+find_program(CLANG_FORMAT_EXECUTABLE clang-format)
+if(CLANG_FORMAT_EXECUTABLE)
+  add_test(NAME clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh)
+  set_tests_properties(clang_format PROPERTIES LABELS "format"
+                       ENVIRONMENT "CLANG_FORMAT=${CLANG_FORMAT_EXECUTABLE}")
+endif()

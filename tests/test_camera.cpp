@@ -1,9 +1,9 @@
 // Camera models: the directions at known image positions.
-#include "atmosphere/camera.h"
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
+#include "atmosphere/camera.h"
 #include "atmosphere/units.h"
 
 namespace atmosphere {

@@ -1,10 +1,9 @@
 // Colour conversion: spectrum -> XYZ -> linear sRGB, tone map and encoding.
-#include "atmosphere/colour.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
+#include "atmosphere/colour.h"
 #include "atmosphere/spectral_data.h"
 #include "atmosphere/units.h"
 

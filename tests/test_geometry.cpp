@@ -1,10 +1,10 @@
 // Ray/sphere geometry: edge cases where the naive quadratic loses precision.
-#include "atmosphere/geometry.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
+
+#include "atmosphere/geometry.h"
 
 namespace atmosphere {
 namespace {
@@ -98,8 +98,8 @@ TEST(Geometry, RadiusAndMuAlongARay) {
   const double r = kBottom, mu = 0.3, t = 12345.0;
   const glm::dvec3 x = glm::dvec3(0, 0, r) + t * glm::dvec3(std::sqrt(1 - mu * mu), 0, mu);
   EXPECT_NEAR(radius_at(r, mu, t), glm::length(x), 1e-6);
-  EXPECT_NEAR(mu_at(r, mu, t), glm::dot(glm::normalize(x), glm::dvec3(std::sqrt(1 - mu * mu), 0, mu)),
-              1e-12);
+  EXPECT_NEAR(mu_at(r, mu, t),
+              glm::dot(glm::normalize(x), glm::dvec3(std::sqrt(1 - mu * mu), 0, mu)), 1e-12);
 }
 
 TEST(Geometry, SafeHelpers) {

@@ -1,12 +1,11 @@
 // Optical depth by quadrature against closed forms, with tolerances from the
 // midpoint rule's error bound in the quadratic node map of path_quadrature.h.
-#include "atmosphere/optical_depth.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
 #include "atmosphere/geometry.h"
+#include "atmosphere/optical_depth.h"
 #include "atmosphere/units.h"
 #include "support/quadrature_bounds.h"
 
@@ -120,10 +119,10 @@ TEST(OpticalDepth, TransmittanceIsMultiplicative) {
   const double ac = column(r, mu, length, 2 * n);
   const double ab = column(r, mu, split, 2 * n);
   const double bc = column(r_b, mu_b, length - split, 2 * n);
-  const double err = (std::abs(column(r, mu, length, n) - ac) +
-                      std::abs(column(r, mu, split, n) - ab) +
-                      std::abs(column(r_b, mu_b, length - split, n) - bc)) *
-                     2.0 / 3.0;
+  const double err =
+      (std::abs(column(r, mu, length, n) - ac) + std::abs(column(r, mu, split, n) - ab) +
+       std::abs(column(r_b, mu_b, length - split, n) - bc)) *
+      2.0 / 3.0;
   EXPECT_NEAR(ac, ab + bc, err + 1e-9 * ac);
 }
 

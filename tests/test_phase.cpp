@@ -1,9 +1,8 @@
 // Phase functions: normalisation over the sphere and HG's mean cosine, checked
 // with the midpoint rule in cos(theta) and its derived error bound.
-#include "atmosphere/phase.h"
-
 #include <gtest/gtest.h>
 
+#include "atmosphere/phase.h"
 #include "atmosphere/units.h"
 #include "support/quadrature_bounds.h"
 

@@ -1,9 +1,9 @@
 // The README's parameter example must stay a valid parameter file.
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "atmosphere/params.h"
 

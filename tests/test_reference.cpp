@@ -1,12 +1,11 @@
 // The reference integrator against closed forms and physical properties.
-#include "atmosphere/reference.h"
-
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <glm/geometric.hpp>
+
 #include "atmosphere/phase.h"
+#include "atmosphere/reference.h"
 #include "atmosphere/units.h"
 
 namespace atmosphere {
@@ -57,8 +56,8 @@ TEST(Reference, LookingDownIntoTheSunlitShellConvergesToTheClosedForm) {
   // and the fine run must stay within that prediction (with a factor 2 margin).
   AtmosphereParams p = constant_shell();
   const double length = kTop - kBottom;
-  const double expected =
-      kSun * kSigma * rayleigh_phase(-1.0) * (1.0 - std::exp(-2.0 * kSigma * length)) / (2.0 * kSigma);
+  const double expected = kSun * kSigma * rayleigh_phase(-1.0) *
+                          (1.0 - std::exp(-2.0 * kSigma * length)) / (2.0 * kSigma);
   auto error = [&](int n) {
     ReferenceOptions o = few_wavelengths(n);
     o.ground = false;
@@ -78,8 +77,8 @@ TEST(Reference, NoRadianceWhereNothingScatters) {
   const ReferenceIntegrator ref(p, few_wavelengths());
   const glm::dvec3 sun = direction_from_angles(radians(30.0), 0.0);
   for (double elevation : {-30.0, 0.0, 10.0, 80.0}) {
-    const RayResult ray = ref.trace({0, 0, kBottom + 10.0},
-                                    direction_from_angles(radians(elevation), 1.0), sun);
+    const RayResult ray =
+        ref.trace({0, 0, kBottom + 10.0}, direction_from_angles(radians(elevation), 1.0), sun);
     for (size_t i = 0; i < ray.radiance.size(); ++i) {
       EXPECT_EQ(ray.radiance[i], 0.0);
       if (elevation > 0.0) {
@@ -122,7 +121,8 @@ TEST(Reference, PlanetShadowAfterSunset) {
   const ReferenceIntegrator ref(p, few_wavelengths());
   const glm::dvec3 camera(0, 0, kBottom + 1.0);
   auto zenith = [&](double sun_elevation_deg) {
-    return ref.trace(camera, kUp, direction_from_angles(radians(sun_elevation_deg), 0.0)).radiance[1];
+    return ref.trace(camera, kUp, direction_from_angles(radians(sun_elevation_deg), 0.0))
+        .radiance[1];
   };
   // At -10 degrees the shadow at the zenith reaches R (1/cos 10 - 1) = 98 km,
   // above the 60 km top: the whole vertical is in the planet's shadow.
@@ -192,10 +192,12 @@ TEST(Reference, ConvergesWithSampleCountAtSunset) {
                s4 = radiance(512, 256);
   EXPECT_GT(std::abs(s1 - s2) / std::abs(s2 - s3), 2.5);
   EXPECT_GT(std::abs(s2 - s3) / std::abs(s3 - s4), 2.5);
-  const double view_error = std::abs(radiance(defaults.view_samples, 512) -
-                                     radiance(2 * defaults.view_samples, 512)) / 3.0;
+  const double view_error =
+      std::abs(radiance(defaults.view_samples, 512) - radiance(2 * defaults.view_samples, 512)) /
+      3.0;
   const double shadow_error = std::abs(radiance(512, defaults.shadow_samples) -
-                                       radiance(512, 2 * defaults.shadow_samples)) / 3.0;
+                                       radiance(512, 2 * defaults.shadow_samples)) /
+                              3.0;
   EXPECT_LT((view_error + shadow_error) / d, 5e-3);
 }
 

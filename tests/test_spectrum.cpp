@@ -1,11 +1,10 @@
 // Spectra and the embedded spectral tables.
-#include "atmosphere/spectrum.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
 #include "atmosphere/spectral_data.h"
+#include "atmosphere/spectrum.h"
 
 namespace atmosphere {
 namespace {

@@ -1,7 +1,6 @@
 #include "atmosphere/camera.h"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "atmosphere/units.h"

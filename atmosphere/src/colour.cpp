@@ -30,7 +30,8 @@ std::vector<glm::dvec3> spectrum_to_xyz_weights(const std::vector<double>& wavel
       const size_t i = static_cast<size_t>(
           std::upper_bound(wavelengths_nm.begin(), wavelengths_nm.end(), lambda) -
           wavelengths_nm.begin());
-      const double f = (lambda - wavelengths_nm[i - 1]) / (wavelengths_nm[i] - wavelengths_nm[i - 1]);
+      const double f =
+          (lambda - wavelengths_nm[i - 1]) / (wavelengths_nm[i] - wavelengths_nm[i - 1]);
       weights[i - 1] += (1.0 - f) * w;
       weights[i] += f * w;
     }
@@ -41,7 +42,8 @@ std::vector<glm::dvec3> spectrum_to_xyz_weights(const std::vector<double>& wavel
 glm::dvec3 spectrum_to_xyz(const std::vector<glm::dvec3>& weights,
                            const std::vector<double>& radiance) {
   glm::dvec3 xyz(0.0);
-  for (size_t i = 0; i < weights.size() && i < radiance.size(); ++i) xyz += weights[i] * radiance[i];
+  for (size_t i = 0; i < weights.size() && i < radiance.size(); ++i)
+    xyz += weights[i] * radiance[i];
   return xyz;
 }
 

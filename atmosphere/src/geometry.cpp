@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace atmosphere {
@@ -54,8 +53,7 @@ double distance_to_top(double r, double mu, double top_radius_m) {
 bool ray_meets_ground(double r, double mu, double bottom_radius_m) {
   if (mu >= 0.0) return false;
   const auto hit = intersect_sphere(r, mu, bottom_radius_m);
-  return hit.has_value() && hit->far_m > 0.0 && hit->near_m >= 0.0 &&
-         hit->far_m > hit->near_m;
+  return hit.has_value() && hit->far_m > 0.0 && hit->near_m >= 0.0 && hit->far_m > hit->near_m;
 }
 
 double distance_to_ground(double r, double mu, double bottom_radius_m) {
@@ -72,8 +70,7 @@ double mu_at(double r, double mu, double t) {
   return rt > 0.0 ? clamp_cosine((r * mu + t) / rt) : 1.0;
 }
 
-std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin,
-                                                    const glm::dvec3& dir,
+std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin, const glm::dvec3& dir,
                                                     double bottom_radius_m, double top_radius_m) {
   const auto top = intersect_sphere(origin, dir, top_radius_m);
   if (!top || top->far_m <= 0.0) return std::nullopt;

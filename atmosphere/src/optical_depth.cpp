@@ -29,8 +29,8 @@ ColumnDensity densities_at(const AtmosphereParams& params, double altitude_m) {
   return d;
 }
 
-ColumnDensity column_density(const AtmosphereParams& params, double r, double mu,
-                             double length_m, int samples) {
+ColumnDensity column_density(const AtmosphereParams& params, double r, double mu, double length_m,
+                             int samples) {
   thread_local std::vector<detail::PathNode> nodes;
   detail::path_nodes(0.0, length_m, -r * mu, samples, nodes);
   ColumnDensity column;

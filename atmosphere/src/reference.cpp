@@ -4,9 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
-
 #include <glm/geometric.hpp>
+#include <thread>
 
 #include "atmosphere/colour.h"
 #include "atmosphere/geometry.h"
@@ -58,8 +57,8 @@ std::optional<ColumnDensity> sun_column(const AtmosphereParams& params, const gl
 }
 
 RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& options,
-                    const SampledAtmosphere& a, const glm::dvec3& position,
-                    const glm::dvec3& dir, const glm::dvec3& sun, Counters& counters) {
+                    const SampledAtmosphere& a, const glm::dvec3& position, const glm::dvec3& dir,
+                    const glm::dvec3& sun, Counters& counters) {
   const size_t n = a.wavelengths_nm.size();
   RayResult result;
   result.radiance.assign(n, 0.0);
@@ -77,7 +76,7 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
     counters.view += nodes.size();
     const double rayleigh_phase_value = rayleigh_phase(nu);
     const double mie_phase_value = params.mie ? mie_phase(*params.mie, nu) : 0.0;
-    ColumnDensity to_camera;       // column density from the camera to the current node
+    ColumnDensity to_camera;                   // column density from the camera to the current node
     double interval_start = segment->start_m;  // where the node's own interval begins
     for (const auto& node : nodes) {
       const glm::dvec3 x = position + node.t_m * dir;
@@ -96,12 +95,12 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
       const auto sun_col = sun_column(params, x, sun, options.shadow_samples, counters);
       if (!sun_col) continue;
       const ColumnDensity total{at_node.rayleigh_m + sun_col->rayleigh_m,
-                                at_node.mie_m + sun_col->mie_m,
-                                at_node.ozone_m + sun_col->ozone_m};
+                                at_node.mie_m + sun_col->mie_m, at_node.ozone_m + sun_col->ozone_m};
       const std::vector<double> tau = optical_depth(a, total);
       for (size_t i = 0; i < n; ++i) {
-        const double scattering = d.rayleigh_m * a.rayleigh_scattering_per_m[i] * rayleigh_phase_value +
-                                  d.mie_m * a.mie_scattering_per_m[i] * mie_phase_value;
+        const double scattering =
+            d.rayleigh_m * a.rayleigh_scattering_per_m[i] * rayleigh_phase_value +
+            d.mie_m * a.mie_scattering_per_m[i] * mie_phase_value;
         result.radiance[i] +=
             node.weight_m * scattering * a.solar_irradiance[i] * std::exp(-tau[i]);
       }
@@ -114,10 +113,9 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
       const glm::dvec3 g = position + segment->end_m * dir;
       const glm::dvec3 normal = glm::normalize(g);
       const double mu_s = glm::dot(normal, sun);
-      const auto sun_col = mu_s > 0.0
-                               ? sun_column(params, normal * params.bottom_radius_m, sun,
-                                            options.shadow_samples, counters)
-                               : std::nullopt;
+      const auto sun_col = mu_s > 0.0 ? sun_column(params, normal * params.bottom_radius_m, sun,
+                                                   options.shadow_samples, counters)
+                                      : std::nullopt;
       if (sun_col) {
         const std::vector<double> tau_sun = optical_depth(a, *sun_col);
         for (size_t i = 0; i < n; ++i) {
@@ -194,8 +192,7 @@ Image ReferenceIntegrator::render(const SkyView& view, ReferenceCost* cost,
   if (cost) {
     cost->view_samples = view_samples.load();
     cost->shadow_samples = shadow_samples.load();
-    cost->seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    cost->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
   return image;
 }

@@ -11,8 +11,8 @@ namespace atmosphere::testing {
 // Largest |f''| on [a, b], from central differences on a fine grid (the grid is
 // far finer than any quadrature being bounded, and a 10% margin covers what the
 // grid misses between its points).
-inline double max_abs_second_derivative(const std::function<double(double)>& f, double a,
-                                        double b, int points = 20000) {
+inline double max_abs_second_derivative(const std::function<double(double)>& f, double a, double b,
+                                        int points = 20000) {
   const double h = (b - a) / points;
   double m = 0.0;
   for (int i = 1; i < points; ++i) {

@@ -5,9 +5,8 @@
 // (0, 0, bottom_radius + altitude).
 #pragma once
 
-#include <optional>
-
 #include <glm/vec3.hpp>
+#include <optional>
 
 namespace atmosphere {
 
@@ -23,11 +22,11 @@ enum class CameraModel {
 
 struct Camera {
   CameraModel model = CameraModel::kFisheye;
-  int width = 512;   // pixels
-  int height = 512;  // pixels
+  int width = 512;                      // pixels
+  int height = 512;                     // pixels
   double fov_rad = 1.5707963267948966;  // perspective only, (0, pi)
-  double yaw_rad = 0.0;    // azimuth of the view's centre (perspective, equirect)
-  double pitch_rad = 0.0;  // elevation of the view's centre (perspective)
+  double yaw_rad = 0.0;                 // azimuth of the view's centre (perspective, equirect)
+  double pitch_rad = 0.0;               // elevation of the view's centre (perspective)
 };
 
 // The unit view direction through image position (x, y) in pixels from the

@@ -5,9 +5,8 @@
 // of radii, so a grazing ray at 6360 km keeps its millimetres.
 #pragma once
 
-#include <optional>
-
 #include <glm/vec3.hpp>
+#include <optional>
 
 namespace atmosphere {
 
@@ -45,8 +44,7 @@ struct AtmosphereSegment {
   double end_m;
   bool meets_ground;
 };
-std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin,
-                                                    const glm::dvec3& dir,
+std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin, const glm::dvec3& dir,
                                                     double bottom_radius_m, double top_radius_m);
 
 double safe_sqrt(double x);

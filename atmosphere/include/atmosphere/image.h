@@ -3,9 +3,8 @@
 // (outside a fisheye's circle). Rows run top to bottom.
 #pragma once
 
-#include <vector>
-
 #include <glm/vec4.hpp>
+#include <vector>
 
 namespace atmosphere {
 

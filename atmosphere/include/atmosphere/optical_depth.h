@@ -39,16 +39,15 @@ constexpr int kDefaultPathSamples = 512;
 // path's lowest point (its perigee, where every profile here is largest), split
 // there so that altitude is monotonic on each part: this keeps grazing rays through
 // the 1.2 km aerosol layer accurate with a few hundred nodes.
-ColumnDensity column_density(const AtmosphereParams& params, double r, double mu,
-                             double length_m, int samples = kDefaultPathSamples);
+ColumnDensity column_density(const AtmosphereParams& params, double r, double mu, double length_m,
+                             int samples = kDefaultPathSamples);
 // Along the ray from (r, mu) to the top of the atmosphere or the ground, whichever
 // comes first (r <= top).
 ColumnDensity column_density_to_boundary(const AtmosphereParams& params, double r, double mu,
                                          int samples = kDefaultPathSamples);
 
 // Optical depth at each sampled wavelength for a column density.
-std::vector<double> optical_depth(const SampledAtmosphere& atmosphere,
-                                  const ColumnDensity& column);
+std::vector<double> optical_depth(const SampledAtmosphere& atmosphere, const ColumnDensity& column);
 
 // Relative densities of the three media at an altitude.
 ColumnDensity densities_at(const AtmosphereParams& params, double altitude_m);

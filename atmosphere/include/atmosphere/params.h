@@ -38,13 +38,13 @@ struct OzoneMedium {
 };
 
 struct AtmosphereParams {
-  double bottom_radius_m = 6360e3;  // planet radius, > 0
-  double top_radius_m = 6420e3;     // top of the atmosphere, > bottom_radius_m
+  double bottom_radius_m = 6360e3;         // planet radius, > 0
+  double top_radius_m = 6420e3;            // top of the atmosphere, > bottom_radius_m
   std::optional<RayleighMedium> rayleigh;  // absent: no such medium
   std::optional<MieMedium> mie;
   std::optional<OzoneMedium> ozone;
   SpectrumSpec ground_albedo = SpectrumSpec::constant(0.0);  // Lambertian, [0, 1]
-  SpectrumSpec solar_irradiance;  // W m^-2 nm^-1 at the top, >= 0; default ASTM G-173
+  SpectrumSpec solar_irradiance;             // W m^-2 nm^-1 at the top, >= 0; default ASTM G-173
   double sun_angular_radius_rad = 0.004675;  // (0, pi/2)
 
   AtmosphereParams();  // an empty atmosphere (no media) around an Earth-sized planet

@@ -10,9 +10,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "atmosphere/camera.h"
 #include "atmosphere/image.h"
@@ -32,9 +31,9 @@ struct ReferenceOptions {
 
 // One view ray's result, per wavelength.
 struct RayResult {
-  std::vector<double> radiance;          // W m^-2 sr^-1 nm^-1, single scattering + ground
-  std::vector<double> sun_radiance;      // the sun disk's transmitted radiance (0 off the disk)
-  std::vector<double> optical_depth;     // along the view ray to the boundary or the ground
+  std::vector<double> radiance;       // W m^-2 sr^-1 nm^-1, single scattering + ground
+  std::vector<double> sun_radiance;   // the sun disk's transmitted radiance (0 off the disk)
+  std::vector<double> optical_depth;  // along the view ray to the boundary or the ground
   std::vector<double> transmittance;
   bool meets_ground = false;
 };
