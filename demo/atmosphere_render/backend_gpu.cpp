@@ -1,11 +1,9 @@
 // The GPU backend (the default): the library's SkyRenderer (GLSL 3.30 sky shader
-// with the transmittance table) on an OSMesa context, read back as floats; the
-// PNG comes from a second, tone-mapped pass into an 8-bit target, so it is what a
-// GPU shows.
+// with the transmittance table) on an OSMesa context, read back as floats. The
+// PNG is encoded from those floats by colour.h (as for every backend), so a PNG
+// and a PFM of the same view always agree; the shader's own tone-mapped output
+// matches it to +-1 of 255 (tests/test_gpu_context.cpp).
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -82,29 +80,6 @@ class GpuBackend final : public Backend {
       out.image = std::move(image).value();
     }
     const RenderReport report = renderer->last_report();
-    {
-      Result<OffscreenTarget> target = OffscreenTarget::create(
-          loader, view.camera.width, view.camera.height, OffscreenTarget::Format::kRgba8);
-      if (!target) return Error{target.message()};
-      target->clear(0.0f);
-      draw.output = OutputMode::kToneMappedSrgb;
-      if (Status s = renderer.value().draw(view, target->draw_target(), draw); !s) {
-        return Error{s.message()};
-      }
-      Result<Image> encoded = target->read();
-      if (!encoded) return Error{encoded.message()};
-      Srgb8Image srgb(view.camera.width, view.camera.height, 4);
-      for (int y = 0; y < srgb.height; ++y) {
-        for (int x = 0; x < srgb.width; ++x) {
-          const glm::vec4 v = encoded->at(x, y);
-          std::uint8_t* p = srgb.at(x, y);
-          for (int c = 0; c < 4; ++c) {
-            p[c] = static_cast<std::uint8_t>(std::lround(std::clamp(v[c], 0.0f, 1.0f) * 255.0f));
-          }
-        }
-      }
-      out.srgb8 = std::move(srgb);
-    }
     if (options.progress) options.progress(1.0);
     char summary[160];
     std::snprintf(summary, sizeof summary, "%s, %d wavelengths, table %dx%dx%d built in %.0f ms",
