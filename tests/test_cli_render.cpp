@@ -21,8 +21,10 @@ using atmosphere_test::CommandResult;
 using atmosphere_test::shell_quote;
 
 const std::string kExe = ATMOSPHERE_RENDER_EXE;
-// Few wavelengths and quadrature nodes keep each render well under a second.
-const std::string kFast = " --wavelengths 8 --view-samples 48 --shadow-samples 24 --threads 2";
+// The reference backend with few wavelengths and quadrature nodes keeps each
+// render well under a second.
+const std::string kFast =
+    " --backend reference --wavelengths 8 --view-samples 48 --shadow-samples 24 --threads 2";
 
 class CliRender : public ::testing::Test {
  protected:
@@ -84,6 +86,20 @@ TEST_F(CliRender, SmallEquirectGivesMatchingPngAndPfm) {
   EXPECT_EQ(image->pixels,
             atmosphere::encode_srgb8(*linear, atmosphere::kDefaultExposure, 3).pixels);
   EXPECT_EQ(entries(), (std::vector<std::string>{"sky.pfm", "sky.png"}));
+}
+
+TEST_F(CliRender, GpuIsTheDefaultBackendAndAgreesWithItsOwnPfm) {
+  const std::string view = "--camera equirect --size 32x16 --sun-elevation 20 --wavelengths 8";
+  const CommandResult png = render(view + " -o " + shell_quote(out("sky.png")));
+  ASSERT_EQ(png.exit_code, 0) << png.err;
+  EXPECT_NE(png.out.find("backend gpu"), std::string::npos) << png.out;
+  const CommandResult pfm = render(view + " -o " + shell_quote(out("sky.pfm")));
+  ASSERT_EQ(pfm.exit_code, 0) << pfm.err;
+  const auto image = atmosphere::read_png(out("sky.png"));
+  const auto linear = atmosphere::read_pfm(out("sky.pfm"));
+  ASSERT_TRUE(image.ok() && linear.ok());
+  EXPECT_EQ(image->pixels,
+            atmosphere::encode_srgb8(*linear, atmosphere::kDefaultExposure, 3).pixels);
 }
 
 TEST_F(CliRender, FisheyePngIsTransparentOutsideTheCircle) {
@@ -149,7 +165,7 @@ TEST_F(CliRender, UsageErrorsExitWith2AndWriteNothing) {
       {"--fov 0 --camera perspective" + o, "--fov"},
       {"--altitude -1" + o, "--altitude"},
       {"--exposure 0" + o, "--exposure"},
-      {"--view-samples 0" + o, "--view-samples"},
+      {"--backend reference --view-samples 0" + o, "--view-samples"},
       {"--preset earth --params x.json" + o, "--params"},
       {"--params " + shell_quote(out("typo.json")) + o, "scale_heigth_m"},
       {"--params " + shell_quote(out("broken.json")) + o, "line"},
