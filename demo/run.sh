@@ -1,10 +1,24 @@
 #!/usr/bin/env bash
-# Quick start, part one: installs what is missing, builds, and renders the
-# default sky (the earth preset, sun 10 degrees up, all-sky fisheye) to sky.png.
-#   demo/run.sh [extra atmosphere-render render options]
+# Quick start, part one: installs what is missing, builds atmosphere-render, and
+# renders the default sky (the earth preset, sun 10 degrees up, all-sky fisheye,
+# GPU backend on OSMesa) to ./sky.png.
+#   demo/run.sh [atmosphere-render render options, e.g. --camera equirect -o eq.png]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh" "$root/build"
-out="$PWD/sky.png"
-"$root/build/demo/atmosphere-render" render -o "$out" "$@"
-echo "atmosphere: rendered the default sky to $out"
+"$root/scripts/setup.sh" "$root/build" atmosphere-render
+
+# The output is ./sky.png unless the options name one.
+args=("$@")
+out=""
+for ((i = 0; i < ${#args[@]}; ++i)); do
+  case "${args[i]}" in
+    -o | --output) out=${args[i + 1]:-} ;;
+    --output=*) out=${args[i]#--output=} ;;
+  esac
+done
+if [ -z "$out" ]; then
+  out="$PWD/sky.png"
+  args+=(-o "$out")
+fi
+"$root/build/demo/atmosphere-render" render "${args[@]}"
+echo "atmosphere: rendered the sky to $out"

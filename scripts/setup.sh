@@ -3,11 +3,14 @@
 # build needs when any is missing (apt-get, through sudo when not root), then
 # configures and builds Release on every core. Idempotent: a second run installs
 # nothing and rebuilds only what changed.
-#   scripts/setup.sh [BUILD_DIR]        (default: build)
+#   scripts/setup.sh BUILD_DIR [TARGET...]   (no target: build everything)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${1:-"$root/build"}
+shift || true
+targets=()
+for target in "$@"; do targets+=(--target "$target"); done
 
 packages=(
   build-essential cmake pkg-config
@@ -15,6 +18,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+# Callers may need more (tests/run.sh: clang-format, for the formatting check).
+read -r -a extra <<<"${ATMOSPHERE_EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 
 missing=()
 for package in "${packages[@]}"; do
@@ -36,4 +42,4 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build_dir" --parallel "$(nproc)"
+cmake --build "$build_dir" --parallel "$(nproc)" "${targets[@]}"

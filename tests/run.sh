@@ -4,6 +4,6 @@
 #   tests/run.sh [extra ctest options, e.g. -L gpu or -R Optical]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh" "$root/build"
+ATMOSPHERE_EXTRA_PACKAGES="clang-format" "$root/scripts/setup.sh" "$root/build"
 cd "$root/build"
 ctest --output-on-failure --parallel "$(nproc)" "$@"
