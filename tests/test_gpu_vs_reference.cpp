@@ -118,16 +118,18 @@ TEST(GpuVsReference, SpectralModeMeetsTheTargets) {
               100 * worst_p99, worst_de);
 }
 
-// The RGB fast path: 3 wavelengths reconstructed piecewise-linearly by
-// spectrum_to_xyz_weights. Its error is dominated by that reconstruction (the
+// The RGB fast path: 3 wavelengths converted to XYZ by weights fitted to the
+// atmosphere's spectra (rgb_weights.h). Its error is dominated by that conversion (the
 // same views with 48 GPU wavelengths stay within the spectral bounds), which is
 // deterministic, so the bounds are the worst values measured at these sizes
 // (llvmpipe, Mesa 22.3.6) times 1.25: the margin covers quadrature and float
 // differences of another GL implementation, which move the spectral mode's errors
 // by well under a quarter of the RGB values (the spectral mean is below 0.4%).
 // Measured worst, sun at -4 or 2 deg (ozone's Chappuis band shapes the twilight
-// spectrum between the three samples): mean 13.3%, p99 98.6%, mean dE00 11.0,
-// p99 dE00 14.0; sun at 10 deg and up: mean 4.4%, p99 7.7%, p99 dE00 5.6.
+// spectrum between the three samples): mean 2.61%, p99 24.8%, mean dE00 7.61,
+// p99 dE00 10.6; sun at 10 deg and up: mean 0.85%, p99 1.65%, p99 dE00 4.70
+// (with spectrum_to_xyz_weights' hat reconstruction before: 13.3%, 98.6%, 11.0,
+// 14.0; 4.4%, 7.7%, 5.6).
 TEST(GpuVsReference, RgbModeStaysWithinItsMeasuredError) {
   double worst[2][4] = {};
   for (const Row& row : suite()) {
@@ -138,14 +140,14 @@ TEST(GpuVsReference, RgbModeStaysWithinItsMeasuredError) {
     w[1] = std::max(w[1], d.p99_relative_luminance_error);
     w[2] = std::max(w[2], d.mean_delta_e2000);
     w[3] = std::max(w[3], d.p99_delta_e2000);
-    EXPECT_LE(d.mean_relative_luminance_error, 1.25 * 0.133) << describe(row.view);
-    EXPECT_LE(d.p99_relative_luminance_error, 1.25 * 0.986) << describe(row.view);
-    EXPECT_LE(d.mean_delta_e2000, 1.25 * 11.0) << describe(row.view);
-    EXPECT_LE(d.p99_delta_e2000, 1.25 * 14.0) << describe(row.view);
+    EXPECT_LE(d.mean_relative_luminance_error, 1.25 * 0.0261) << describe(row.view);
+    EXPECT_LE(d.p99_relative_luminance_error, 1.25 * 0.248) << describe(row.view);
+    EXPECT_LE(d.mean_delta_e2000, 1.25 * 7.61) << describe(row.view);
+    EXPECT_LE(d.p99_delta_e2000, 1.25 * 10.6) << describe(row.view);
     if (day) {
-      EXPECT_LE(d.mean_relative_luminance_error, 1.25 * 0.044) << describe(row.view);
-      EXPECT_LE(d.p99_relative_luminance_error, 1.25 * 0.077) << describe(row.view);
-      EXPECT_LE(d.p99_delta_e2000, 1.25 * 5.6) << describe(row.view);
+      EXPECT_LE(d.mean_relative_luminance_error, 1.25 * 0.0085) << describe(row.view);
+      EXPECT_LE(d.p99_relative_luminance_error, 1.25 * 0.0165) << describe(row.view);
+      EXPECT_LE(d.p99_delta_e2000, 1.25 * 4.70) << describe(row.view);
     }
   }
   std::printf("rgb worst, sun below 10 deg: mean %.2f%%, p99 %.2f%%, dE00 %.2f, p99 dE00 %.2f\n",

@@ -69,8 +69,11 @@ enum class ColourMode {
 };
 
 // The wavelengths the renderer integrates and how they become colour: radiance at
-// each wavelength is weighted by spectrum_to_xyz_weights(wavelengths) into CIE XYZ
-// (cd m^-2), then converted to linear sRGB.
+// each wavelength is weighted into CIE XYZ (cd m^-2), then converted to linear
+// sRGB. The spectral mode's weights are spectrum_to_xyz_weights(wavelengths); the
+// RGB mode's are fitted to the atmosphere's own spectra when the atmosphere
+// changes (rgb_weights.h), which cuts its relative luminance error against the
+// 48-wavelength reference about fivefold (tests/test_gpu_vs_reference.cpp).
 struct ColourSettings {
   ColourMode mode = ColourMode::kSpectral;
   std::vector<double> wavelengths_nm;  // distinct, any order, in [360, 830], 1..kMaxWavelengths

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "atmosphere/reference.h"
+#include "atmosphere/rgb_weights.h"
 #include "atmosphere/shader_atmosphere.h"
 #include "atmosphere/spectrum.h"
 #include "atmosphere/transmittance_table.h"
@@ -343,7 +344,11 @@ struct SkyRenderer::Impl {
       table = lookup->table;
       shader_atmosphere =
           make_shader_atmosphere(params, colour.wavelengths_nm, table->width, table->height);
-      const std::vector<glm::dvec3> w = rgb_weights(colour.wavelengths_nm);
+      // The RGB mode's three samples: weights fitted to this atmosphere's spectra.
+      const std::vector<glm::dvec3> w =
+          colour.mode == ColourMode::kRgb
+              ? fitted_linear_srgb_weights(params, colour.wavelengths_nm)
+              : rgb_weights(colour.wavelengths_nm);
       weight_r.assign(static_cast<size_t>(bands), glm::vec4(0.0f));
       weight_g = weight_r;
       weight_b = weight_r;
@@ -427,10 +432,7 @@ Status SkyRenderer::set_colour(const ColourSettings& colour) {
   Impl& m = *impl_;
   m.begin_report();
   if (Status s = check_colour(colour); !s) return s;
-  if (colour.wavelengths_nm == m.colour.wavelengths_nm) {
-    m.colour.mode = colour.mode;
-    return {};
-  }
+  if (colour.wavelengths_nm == m.colour.wavelengths_nm && colour.mode == m.colour.mode) return {};
   m.colour = colour;
   m.atmosphere_dirty = true;
   m.report.params_changed = true;
