@@ -545,6 +545,246 @@ void compute_single_scattering(IN(AtmosphereParameters) atmosphere, IN(Atmospher
 }
 
 // ---------------------------------------------------------------------------
+// Single scattering in one march for all bands
+// ---------------------------------------------------------------------------
+// compute_single_scattering above is the direct form of the integral, one band at
+// a time, with T(x_0, x_t) from two table lookups per node. The sky pass instead
+// marches each view ray once and evaluates every band at every node, from the
+// pieces below (compute_single_scattering_marched puts them together for one band,
+// so that the CPU twin and the tests run what sky.frag runs):
+//  - the nodes crowd around the ray's lowest point (its perigee, t_p = -r mu
+//    clamped to the ray), where every density profile peaks: the ray is split
+//    there into a near part [0, t_p] and a far part [t_p, ray_length], each part of
+//    length l is cut into segments with boundaries at t_p +- l (k / K)^2, and each
+//    segment gets `samples_per_segment` uniform intervals (a uniform march would
+//    need ~8x the nodes for the same error on a zenith ray through the 1.2 km
+//    aerosol layer: trapezoid error h^2 / (12 H^2) per scale height H);
+//  - everything that does not depend on wavelength is computed once per node: the
+//    radius, the sun's cosine, the three densities, the sun's table coordinate
+//    and visible fraction (or, with shadow_march, the shadow ray's column
+//    densities);
+//  - the view transmittance T(x_0, x_t) = exp(-sum_i beta_i C_i(t)) comes from the
+//    column densities C(t) (m) of the three media accumulated along the march on
+//    the same nodes (get_view_march_column; Hillaire 2020 accumulates the optical
+//    depth along his march likewise), instead of the difference of two table
+//    values: no lookups, wavelength independent, and as accurate for rays that
+//    meet the ground as for the others, where the table difference tau(b) -
+//    tau(a) loses the small optical depth of a short path to the large ones of
+//    the reversed rays;
+//  - the in-scattering integral uses Simpson's rule wherever the segments allow
+//    it and the sunlight is smooth (accumulate_view_march_node).
+
+// The number of segments of the near part ([0, t_p]) and of the far part ([t_p,
+// ray_length]) of a march with `segments` segments in all.
+int get_view_march_near_segments(float t_p, float ray_length, int segments) {
+  if (t_p <= 0.0f) return 0;
+  if (t_p >= ray_length) return segments;
+  return max(segments / 2, 1);
+}
+int get_view_march_far_segments(float t_p, float ray_length, int segments) {
+  if (t_p <= 0.0f) return segments;  // also for a ray of length 0
+  if (t_p >= ray_length) return 0;
+  return max(segments / 2, 1);
+}
+
+// (j / (K n))^2, with the square interpolated linearly between the segment
+// boundaries k / K: node j of a part of K segments of n intervals each, as a
+// fraction of the part's length from the perigee.
+float get_view_march_part_fraction(int j, int part_segments, int samples_per_segment) {
+  int k = min(j / samples_per_segment, part_segments - 1);
+  float f = float(j - k * samples_per_segment) / float(samples_per_segment);
+  float fk = float(k);
+  return (fk * fk + f * (2.0f * fk + 1.0f)) / float(part_segments * part_segments);
+}
+
+// The distance from the ray's start of node i in [0, (near + far) n], in
+// increasing order: node 0 at 0, node near * n at t_p, the last at ray_length.
+float get_view_march_node_distance(float t_p, float ray_length, int near_segments,
+                                   int far_segments, int samples_per_segment, int i) {
+  int near_nodes = near_segments * samples_per_segment;
+  if (near_segments > 0 && i <= near_nodes) {
+    return t_p -
+           t_p * get_view_march_part_fraction(near_nodes - i, near_segments, samples_per_segment);
+  }
+  int j = min(i - near_nodes, far_segments * samples_per_segment);
+  return t_p + (ray_length - t_p) *
+                   get_view_march_part_fraction(j, far_segments, samples_per_segment);
+}
+
+// The column densities (m) from the camera to node i, from those to node i - 1
+// (`column`), the interval's length h = t_i - t_{i-1} and the densities at nodes
+// i - 2 .. i + 1 (repeated at the ends). With Simpson's rule (an even number of
+// intervals per segment) each interval integrates the parabola through its pair
+// of intervals: h / 12 (5 f_0 + 8 f_1 - f_2) for the first, h / 12 (-f_0 + 8 f_1 +
+// 5 f_2) for the second, which add up to Simpson's h / 3 (f_0 + 4 f_1 + f_2); the
+// view transmittance then converges as fast as the in-scattering. Otherwise the
+// trapezoid rule. Clamped at 0 (a parabola through a density rising from 0 can
+// dip below it).
+vec3 get_view_march_column(vec3 column, int i, int samples_per_segment, float h,
+                           vec3 rho_prev2, vec3 rho_prev, vec3 rho, vec3 rho_next) {
+  vec3 increment;
+  if (samples_per_segment % 2 != 0) {
+    increment = (rho_prev + rho) * (0.5f * h);
+  } else if (i % 2 == 1) {
+    increment = (5.0f * rho_prev + 8.0f * rho - rho_next) * (h / 12.0f);
+  } else {
+    increment = (8.0f * rho_prev + 5.0f * rho - rho_prev2) * (h / 12.0f);
+  }
+  return max(column + increment, vec3(0.0f));
+}
+
+// The wavelength-independent part of the sunlight reaching the point at (r_t,
+// mu_s_t): with the table, the table coordinate `sun_uv` and the visible part of
+// the sun's disk `sun_fraction`; with shadow_march, the column densities
+// `sun_column` (m) along the shadow ray to the top with `shadow_samples` intervals
+// and a fraction of 0 where the shadow ray meets the planet, 1 elsewhere.
+void get_sun_visibility(IN(AtmosphereParameters) atmosphere, float r_t, float mu_s_t,
+                        bool shadow_march, int shadow_samples, OUT(vec2) sun_uv,
+                        OUT(float) sun_fraction, OUT(vec3) sun_column) {
+  sun_uv = vec2(0.0f);
+  sun_column = vec3(0.0f);
+  if (shadow_march) {
+    sun_fraction = ray_intersects_ground(atmosphere, r_t, mu_s_t) ? 0.0f : 1.0f;
+    if (sun_fraction > 0.0f) {
+      sun_column = compute_column_density_to_top_atmosphere_boundary(atmosphere, r_t, mu_s_t,
+                                                                     shadow_samples);
+    }
+  } else {
+    sun_fraction = get_sun_visible_fraction(atmosphere, r_t, mu_s_t);
+    if (sun_fraction > 0.0f) sun_uv = get_transmittance_texture_uv_from_r_mu(atmosphere, r_t, mu_s_t);
+  }
+}
+
+// One band's sun transmittance from get_sun_visibility's outputs (the same value
+// as get_transmittance_to_sun, or the marched one).
+vec4 get_sun_transmittance_of_band(IN(AtmosphereBand) band,
+                                   IN(sampler2DArray) transmittance_texture, int layer,
+                                   bool shadow_march, vec2 sun_uv, float sun_fraction,
+                                   vec3 sun_column) {
+  if (sun_fraction <= 0.0f) return vec4(0.0f);
+  if (shadow_march) return exp(-get_extinction(band, sun_column));
+  return exp(-texture(transmittance_texture, vec3(sun_uv, float(layer)))) * sun_fraction;
+}
+
+// The in-scattered radiance per unit length (W m^-2 sr^-1 nm^-1 m^-1) at a node
+// of one band: the view transmittance exp(-beta . C) from the column densities
+// `view_column` accumulated from the camera, times the sun's transmittance `sun`
+// and irradiance, times the scattering coefficients at the densities rho and
+// their phase functions (rayleigh_phase, mie_phase, sr^-1, for the ray's nu).
+vec4 get_single_scattering_integrand(IN(AtmosphereBand) band, vec3 view_column, vec3 rho,
+                                     vec4 sun, float rayleigh_phase, float mie_phase) {
+  vec4 scattering = band.rayleigh_scattering * (rho.x * rayleigh_phase) +
+                    band.mie_scattering * (rho.y * mie_phase);
+  return exp(-get_extinction(band, view_column)) * sun * band.solar_irradiance * scattering;
+}
+
+// Adds node i's integrand g to the march's quadrature `sum`. The base rule is the
+// trapezoid rule, weight (h_left + h_right) / 2 with h_left = t_i - t_{i-1} and
+// h_right = t_{i+1} - t_i (0 at the ray's ends). With an even number of intervals
+// per segment (`simpson`), every pair of intervals (nodes 2k, 2k + 1, 2k + 2, of
+// equal spacing h: the segments start at even nodes) whose three nodes all see
+// the whole sun disk (`lit`) gets Simpson's rule instead: error h^4 / (180 H^4)
+// per scale height H where the trapezoid errs by h^2 / (12 H^2), e.g. 0.05%
+// instead of 1.7% of the aerosols' in-scattering on a zenith ray from the ground
+// with 8 x 4 intervals. Simpson minus trapezoid is h / 6 (-g_0 + 2 g_1 - g_2); it
+// collects in `pending` over the pair and joins the sum at the pair's last node
+// if the pair was lit throughout (`pair_lit`, the AND of `lit` over the pair's
+// first two nodes, kept by the caller). A pair that meets the planet's shadow,
+// where the sunlight switches off within a sun diameter, keeps the trapezoid
+// rule: Simpson's alternating weights 4/3, 2/3 would double its error there.
+void accumulate_view_march_node(vec4 g, int i, bool simpson, float h_left, float h_right,
+                                bool lit, bool pair_lit, INOUT(vec4) sum, INOUT(vec4) pending) {
+  sum += g * (0.5f * (h_left + h_right));
+  if (!simpson) return;
+  if (i % 2 == 1) {
+    pending += g * (h_left / 3.0f);
+  } else {
+    pending += g * (-h_left / 6.0f);
+    if (i > 0 && pair_lit && lit) sum += pending;
+    pending = g * (-h_right / 6.0f);
+  }
+}
+
+// The whole march for one band (sky.frag runs the same steps for all bands at
+// once): the single-scattered radiance (Rayleigh plus Mie, W m^-2 sr^-1 nm^-1)
+// along the ray from (r, mu) over [0, ray_length] with `segments` segments of
+// `samples_per_segment` intervals, as compute_single_scattering defines it; also
+// the transmittance along the whole ray, exp(-beta . C(ray_length)).
+void compute_single_scattering_marched(IN(AtmosphereParameters) atmosphere,
+                                       IN(AtmosphereBand) band,
+                                       IN(sampler2DArray) transmittance_texture, int layer,
+                                       float r, float mu, float mu_s, float nu,
+                                       float ray_length, int segments, int samples_per_segment,
+                                       bool shadow_march, int shadow_samples,
+                                       OUT(vec4) radiance, OUT(vec4) transmittance) {
+  float march_length = max(ray_length, 0.0f);
+  float t_p = clamp(-r * mu, 0.0f, march_length);
+  int near_segments = get_view_march_near_segments(t_p, march_length, segments);
+  int far_segments = get_view_march_far_segments(t_p, march_length, segments);
+  int intervals = (near_segments + far_segments) * samples_per_segment;
+  bool simpson = samples_per_segment % 2 == 0;
+  float rayleigh_phase = rayleigh_phase_function(nu);
+  float mie_phase = mie_phase_function(atmosphere, nu);
+  vec4 sum = vec4(0.0f);
+  vec4 pending = vec4(0.0f);
+  bool pair_lit = false;
+  vec3 column = vec3(0.0f);
+  // The densities are computed one node ahead, for the column step.
+  float t_prev = 0.0f;
+  float t = 0.0f;
+  float r_t = clamp_radius(atmosphere, r);
+  vec3 rho = get_densities(atmosphere, r_t - atmosphere.bottom_radius);
+  vec3 rho_prev = rho;
+  vec3 rho_prev2 = rho;
+  for (int i = 0; i <= intervals; ++i) {
+    float t_next = i < intervals ? get_view_march_node_distance(t_p, march_length, near_segments,
+                                                                far_segments, samples_per_segment,
+                                                                i + 1)
+                                 : t;
+    float r_next = clamp_radius(atmosphere, radius_at_distance(r, mu, t_next));
+    vec3 rho_next = get_densities(atmosphere, r_next - atmosphere.bottom_radius);
+    column = get_view_march_column(column, i, samples_per_segment, t - t_prev, rho_prev2,
+                                   rho_prev, rho, rho_next);
+    float mu_s_t = cosine_at_distance(r, mu_s, nu, t, r_t);
+    vec2 sun_uv;
+    float sun_fraction;
+    vec3 sun_column;
+    get_sun_visibility(atmosphere, r_t, mu_s_t, shadow_march, shadow_samples, sun_uv,
+                       sun_fraction, sun_column);
+    bool lit = sun_fraction >= 1.0f;
+    vec4 sun = get_sun_transmittance_of_band(band, transmittance_texture, layer, shadow_march,
+                                             sun_uv, sun_fraction, sun_column);
+    vec4 g = get_single_scattering_integrand(band, column, rho, sun, rayleigh_phase, mie_phase);
+    accumulate_view_march_node(g, i, simpson, t - t_prev, t_next - t, lit, pair_lit, sum,
+                               pending);
+    pair_lit = i % 2 == 0 ? lit : pair_lit && lit;
+    rho_prev2 = rho_prev;
+    rho_prev = rho;
+    rho = rho_next;
+    r_t = r_next;
+    t_prev = t;
+    t = t_next;
+  }
+  radiance = sum;
+  transmittance = exp(-get_extinction(band, column));
+}
+
+// The ground's and the sun disk's radiance from transmittances already known (the
+// march's view transmittance, one sun lookup): compute_ground_radiance and
+// compute_sun_disk_radiance below, less their lookups. `sun` is the sunlight's
+// transmittance at the ground point, where the sun's zenith cosine is mu_s_ground.
+vec4 get_ground_radiance(IN(AtmosphereBand) band, vec4 sun, float mu_s_ground,
+                         vec4 view_transmittance) {
+  return band.ground_albedo * (1.0f / kPi) * band.solar_irradiance * sun *
+         max(mu_s_ground, 0.0f) * view_transmittance;
+}
+vec4 get_sun_disk_radiance(IN(AtmosphereParameters) atmosphere, IN(AtmosphereBand) band,
+                           vec4 view_transmittance) {
+  float alpha = atmosphere.sun_angular_radius;
+  return band.solar_irradiance / (kPi * alpha * alpha) * view_transmittance;
+}
+
+// ---------------------------------------------------------------------------
 // Ground and sun
 // ---------------------------------------------------------------------------
 

@@ -123,56 +123,98 @@ void main() {
   } else {
     bool meets_ground = ray_intersects_ground(u_atmosphere, r, mu);
     float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, meets_ground);
-    // The view ray is integrated in segments, each by the shared (uniform
-    // trapezoid) single-scattering march from its own start, attenuated by the
-    // transmittance from the camera to that start. The segments crowd around the
-    // ray's lowest point (its perigee, t_p = -r mu, clamped to the ray), where
-    // every density profile peaks: the ray is split there, and each part of
-    // length l gets boundaries at t_p +- l (k / K)^2, like the table's quadrature.
-    // A uniform march would need ~8x the samples for the same error on a zenith
-    // ray from the ground through the 1.2 km aerosol layer (trapezoid error
-    // h^2 / (12 H^2) per scale height H).
+    // One march along the view ray for all bands (see "Single scattering in one
+    // march for all bands" in atmosphere_functions.glsl): the nodes crowd around
+    // the ray's perigee in kViewSegments segments, the geometry, densities and the
+    // sun's table coordinate are computed once per node, and the view
+    // transmittance comes from the column densities accumulated along the march.
+    // compute_single_scattering_marched is the same march for one band.
     int segments = min(kViewSegments, u_view_samples);
     int samples_per_segment = max(u_view_samples / segments, 1);
     float t_p = clamp(-r * mu, 0.0f, distance);
-    for (int part = 0; part < 2; ++part) {
-      float part_length = part == 0 ? distance - t_p : t_p;
-      if (part_length <= 0.0f) continue;
-      float direction = part == 0 ? 1.0f : -1.0f;
-      // Both parts present: half the segments each.
-      int part_segments = (t_p > 0.0f && t_p < distance) ? max(segments / 2, 1) : segments;
-      for (int k = 0; k < part_segments; ++k) {
-        float s0 = float(k) / float(part_segments);
-        float s1 = float(k + 1) / float(part_segments);
-        float a = t_p + direction * part_length * s0 * s0;
-        float b = t_p + direction * part_length * s1 * s1;
-        float t0 = min(a, b);
-        float length = abs(b - a);
-        float r0 = clamp_radius(u_atmosphere, radius_at_distance(r, mu, t0));
-        float mu0 = cosine_at_distance(r, mu, 1.0f, t0, r0);
-        float mu_s0 = cosine_at_distance(r, mu_s, nu, t0, r0);
+    int near_segments = get_view_march_near_segments(t_p, distance, segments);
+    int far_segments = get_view_march_far_segments(t_p, distance, segments);
+    int intervals = (near_segments + far_segments) * samples_per_segment;
+    bool simpson = samples_per_segment % 2 == 0;
+    float rayleigh_phase = rayleigh_phase_function(nu);
+    float mie_phase = mie_phase_function(u_atmosphere, nu);
+    vec4 sum[ATMOSPHERE_BANDS];
+    vec4 pending[ATMOSPHERE_BANDS];
+    for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
+      sum[band] = vec4(0.0f);
+      pending[band] = vec4(0.0f);
+    }
+    bool pair_lit = false;
+    vec3 column = vec3(0.0f);
+    // The densities are computed one node ahead, for the column step.
+    float t_prev = 0.0f;
+    float t = 0.0f;
+    float r_t = r;
+    vec3 rho = get_densities(u_atmosphere, r_t - u_atmosphere.bottom_radius);
+    vec3 rho_prev = rho;
+    vec3 rho_prev2 = rho;
+    for (int i = 0; i <= intervals; ++i) {
+      float t_next = i < intervals
+                         ? get_view_march_node_distance(t_p, distance, near_segments,
+                                                        far_segments, samples_per_segment, i + 1)
+                         : t;
+      float r_next = clamp_radius(u_atmosphere, radius_at_distance(r, mu, t_next));
+      vec3 rho_next = get_densities(u_atmosphere, r_next - u_atmosphere.bottom_radius);
+      column = get_view_march_column(column, i, samples_per_segment, t - t_prev, rho_prev2,
+                                     rho_prev, rho, rho_next);
+      float mu_s_t = cosine_at_distance(r, mu_s, nu, t, r_t);
+      vec2 sun_uv;
+      float sun_fraction;
+      vec3 sun_column;
+      get_sun_visibility(u_atmosphere, r_t, mu_s_t, u_shadow_march, u_shadow_samples, sun_uv,
+                         sun_fraction, sun_column);
+      bool lit = sun_fraction >= 1.0f;
+      if (sun_fraction > 0.0f) {
         for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
-          vec4 rayleigh;
-          vec4 mie;
-          compute_single_scattering(u_atmosphere, u_bands[band], u_transmittance, band, r0, mu0,
-                                    mu_s0, nu, length, samples_per_segment, u_shadow_march,
-                                    u_shadow_samples, rayleigh, mie);
-          vec4 l = (rayleigh + mie) * get_transmittance(u_atmosphere, u_transmittance, band, r,
-                                                        mu, t0, meets_ground);
-          rgb += vec3(dot(u_weight_r[band], l), dot(u_weight_g[band], l),
-                      dot(u_weight_b[band], l));
+          vec4 sun = get_sun_transmittance_of_band(u_bands[band], u_transmittance, band,
+                                                   u_shadow_march, sun_uv, sun_fraction,
+                                                   sun_column);
+          vec4 g = get_single_scattering_integrand(u_bands[band], column, rho, sun,
+                                                   rayleigh_phase, mie_phase);
+          accumulate_view_march_node(g, i, simpson, t - t_prev, t_next - t, lit, pair_lit,
+                                     sum[band], pending[band]);
         }
+      } else if (simpson && i % 2 == 0) {
+        // In the planet's shadow no band receives sunlight: g = 0, and the pair
+        // that ends here was not lit throughout, so its correction is dropped.
+        for (int band = 0; band < ATMOSPHERE_BANDS; ++band) pending[band] = vec4(0.0f);
       }
+      pair_lit = i % 2 == 0 ? lit : pair_lit && lit;
+      rho_prev2 = rho_prev;
+      rho_prev = rho;
+      rho = rho_next;
+      r_t = r_next;
+      t_prev = t;
+      t = t_next;
+    }
+    // The ground (one sun lookup per band at the ground point) and the sun disk,
+    // both attenuated by the march's transmittance along the whole ray.
+    bool ground = u_ground && meets_ground;
+    bool sun_disk = u_sun_disk && !meets_ground && nu >= cos(u_atmosphere.sun_angular_radius);
+    float mu_s_ground = cosine_at_distance(r, mu_s, nu, distance, u_atmosphere.bottom_radius);
+    vec2 ground_uv = vec2(0.0f);
+    float ground_fraction = 0.0f;
+    if (ground) {
+      ground_fraction = get_sun_visible_fraction(u_atmosphere, u_atmosphere.bottom_radius,
+                                                 mu_s_ground);
+      ground_uv = get_transmittance_texture_uv_from_r_mu(u_atmosphere,
+                                                         u_atmosphere.bottom_radius, mu_s_ground);
     }
     for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
-      vec4 l = vec4(0.0f);
-      if (u_ground) {
-        l += compute_ground_radiance(u_atmosphere, u_bands[band], u_transmittance, band, r, mu,
-                                     mu_s, nu);
-      }
-      if (u_sun_disk) {
-        l += compute_sun_disk_radiance(u_atmosphere, u_bands[band], u_transmittance, band, r, mu,
-                                       nu);
+      vec4 l = sum[band];
+      if (ground || sun_disk) {
+        vec4 view_transmittance = exp(-get_extinction(u_bands[band], column));
+        if (ground) {
+          vec4 sun = get_sun_transmittance_of_band(u_bands[band], u_transmittance, band, false,
+                                                   ground_uv, ground_fraction, vec3(0.0f));
+          l += get_ground_radiance(u_bands[band], sun, mu_s_ground, view_transmittance);
+        }
+        if (sun_disk) l += get_sun_disk_radiance(u_atmosphere, u_bands[band], view_transmittance);
       }
       rgb += vec3(dot(u_weight_r[band], l), dot(u_weight_g[band], l), dot(u_weight_b[band], l));
     }

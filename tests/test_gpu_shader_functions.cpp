@@ -101,6 +101,24 @@ vec4 evaluate(int f, vec4 in0, vec4 in1) {
   if (f == 12) {
     return get_transmittance_to_sun(u_atmosphere, u_transmittance, 0, r, mu_s);
   }
+  if (f >= 14 && f <= 16) {
+    vec4 radiance;
+    vec4 transmittance;
+    float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, ground);
+    compute_single_scattering_marched(u_atmosphere, u_band, u_transmittance, 0, r, mu, mu_s, nu,
+                                      distance, 8, 2, f == 16, 16, radiance, transmittance);
+    return f == 15 ? transmittance : radiance;
+  }
+  if (f == 17) {
+    float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, ground);
+    float t_p = clamp(-r * mu, 0.0f, distance);
+    int near = get_view_march_near_segments(t_p, distance, 8);
+    int far = get_view_march_far_segments(t_p, distance, 8);
+    return vec4(get_view_march_node_distance(t_p, distance, near, far, 3, 1),
+                get_view_march_node_distance(t_p, distance, near, far, 3, 7),
+                get_view_march_node_distance(t_p, distance, near, far, 3, 13),
+                get_view_march_node_distance(t_p, distance, near, far, 3, 24));
+  }
   float r2 = r;
   float mu2 = mu;
   float offset;
@@ -157,6 +175,25 @@ sh::vec4 evaluate_cpu(int f, const sh::AtmosphereParameters& atm, const sh::Atmo
       return compute_sun_disk_radiance(atm, band, tex, 0, r, mu, nu);
     case 12:
       return get_transmittance_to_sun(atm, tex, 0, r, mu_s);
+    case 14:
+    case 15:
+    case 16: {
+      vec4 radiance, transmittance;
+      const float distance = distance_to_nearest_atmosphere_boundary(atm, r, mu, ground);
+      compute_single_scattering_marched(atm, band, tex, 0, r, mu, mu_s, nu, distance, 8, 2, f == 16,
+                                        16, radiance, transmittance);
+      return f == 15 ? transmittance : radiance;
+    }
+    case 17: {
+      const float distance = distance_to_nearest_atmosphere_boundary(atm, r, mu, ground);
+      const float t_p = clamp(-r * mu, 0.0f, distance);
+      const int near = get_view_march_near_segments(t_p, distance, 8);
+      const int far = get_view_march_far_segments(t_p, distance, 8);
+      return vec4(get_view_march_node_distance(t_p, distance, near, far, 3, 1),
+                  get_view_march_node_distance(t_p, distance, near, far, 3, 7),
+                  get_view_march_node_distance(t_p, distance, near, far, 3, 13),
+                  get_view_march_node_distance(t_p, distance, near, far, 3, 24));
+    }
     default: {
       float r2 = r, mu2 = mu, offset = 0.0f;
       const bool inside = move_to_top_atmosphere_boundary(atm, r2, mu2, offset);
@@ -476,6 +513,22 @@ TEST_F(GpuShaderFunctions, SingleScatteringAndGroundAndSun) {
   expect_agree(9, "single scattering, shadow march", 1e-5, tiny);
   expect_agree(10, "ground radiance", 2e-5, tiny);
   expect_agree(11, "sun disk radiance", 2e-5, tiny);
+}
+
+// The one-march single scattering of the sky pass (8 segments of 2 intervals,
+// Simpson's rule): as compute_single_scattering above, the sun's visible fraction
+// near the planet's shadow dominates (2e-3; measured worst 7e-4); the view
+// transmittance is a sum of 17 rounded column steps times coefficients,
+// exponentiated (tau up to ~40 at the horizon: 40 * 64 kEps relative to T). With
+// the shadow march: a sum of quadratures. The node distances: lengths from a few
+// roundings of lengths.
+TEST_F(GpuShaderFunctions, SingleScatteringMarchedForAllBands) {
+  const double tiny[4] = {1e-9, 1e-9, 1e-9, 0.0};
+  expect_agree(14, "marched single scattering", 2e-3, tiny);
+  expect_agree(15, "marched view transmittance", 1e-4, tiny);
+  expect_agree(16, "marched, shadow march", 1e-4, tiny);
+  const double length_tol[4] = {kLength, kLength, kLength, kLength};
+  expect_agree(17, "march node distances", 64 * kEps, length_tol);
 }
 
 TEST_F(GpuShaderFunctions, MoveToTopBoundary) {

@@ -4,6 +4,7 @@
 // whose rounding it covers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -445,6 +446,82 @@ TEST(ShaderFunctions, SingleScatteringWithTableMatchesShadowMarch) {
       EXPECT_EQ(rt[3], 0.0f);  // the unused lane
     }
   }
+}
+
+// The march's nodes: increasing, from 0 through the perigee (node near * n) to the
+// end of the ray, for rays with the perigee behind, inside and beyond the ray.
+TEST(ShaderFunctions, ViewMarchNodesCrowdAroundThePerigee) {
+  const float length = 400e3f;
+  for (float t_p : {0.0f, 1e3f, 150e3f, 400e3f}) {
+    for (int segments : {1, 2, 8}) {
+      const int near = sh::get_view_march_near_segments(t_p, length, segments);
+      const int far = sh::get_view_march_far_segments(t_p, length, segments);
+      EXPECT_GE(near + far, 1);
+      EXPECT_LE(near + far, std::max(segments, 2));
+      const int n = 3;
+      const int last = (near + far) * n;
+      EXPECT_EQ(sh::get_view_march_node_distance(t_p, length, near, far, n, 0), 0.0f);
+      EXPECT_NEAR(sh::get_view_march_node_distance(t_p, length, near, far, n, last), length, 0.1f);
+      if (near > 0) {
+        EXPECT_EQ(sh::get_view_march_node_distance(t_p, length, near, far, n, near * n), t_p);
+      }
+      float previous = -1.0f;
+      for (int i = 0; i <= last; ++i) {
+        const float t = sh::get_view_march_node_distance(t_p, length, near, far, n, i);
+        EXPECT_GT(t, previous) << t_p << " " << segments << " " << i;
+        previous = t;
+      }
+    }
+  }
+}
+
+// The sky pass's one march (column densities accumulated along the ray for the
+// view transmittance) against the direct form (table transmittance between the
+// points) with 32x the nodes, and its transmittance along the whole ray against
+// the double-precision column densities: up, grazing, into the ground from 100 m
+// and 10 km, and through the limb into the ground from the top of the atmosphere.
+TEST(ShaderFunctions, MarchedSingleScatteringMatchesTheDirectForm) {
+  const TableFixture f;
+  const float bottom = f.atmosphere.bottom_radius;
+  const float top = f.atmosphere.top_radius;
+  const struct {
+    float r, mu;
+  } rays[] = {{bottom + 100.0f, 0.9f},   {bottom + 100.0f, 0.3f}, {bottom + 100.0f, 0.02f},
+              {bottom + 100.0f, -0.05f}, {bottom + 10e3f, -0.3f}, {top, -0.15f}};
+  double worst_scattering = 0.0;
+  double worst_transmittance = 0.0;
+  for (const auto& ray : rays) {
+    for (float mu_s : {0.7f, 0.1f}) {
+      const float nu = ray.mu * mu_s + std::sqrt((1.0f - ray.mu * ray.mu) * (1.0f - mu_s * mu_s));
+      const bool ground = sh::ray_intersects_ground(f.atmosphere, ray.r, ray.mu);
+      const float length =
+          sh::distance_to_nearest_atmosphere_boundary(f.atmosphere, ray.r, ray.mu, ground);
+      sh::vec4 rd, md, lm, tm;
+      sh::compute_single_scattering(f.atmosphere, f.band, f.sampler, 0, ray.r, ray.mu, mu_s, nu,
+                                    length, 1024, false, 0, rd, md);
+      sh::compute_single_scattering_marched(f.atmosphere, f.band, f.sampler, 0, ray.r, ray.mu, mu_s,
+                                            nu, length, 8, 4, false, 0, lm, tm);
+      const sh::vec4 ld = rd + md;
+      const ColumnDensity exact = column_density_to_boundary(earth_preset(), ray.r, ray.mu, 8192);
+      for (int c = 0; c < 3; ++c) {
+        const double el = std::abs(lm[c] - ld[c]) / ld[c];
+        const double td = std::exp(-(f.band.rayleigh_scattering[c] * exact.rayleigh_m +
+                                     f.band.mie_extinction[c] * exact.mie_m +
+                                     f.band.ozone_absorption[c] * exact.ozone_m));
+        const double et = std::abs(tm[c] - td) / td;
+        // The table's own error (1e-3 in T) in the direct form and the march's
+        // quadrature with 8 x 4 intervals (measured worst: 3.0e-3 in scattering,
+        // 3.0e-3 in T on the limb ray into the ground, tau ~ 5 there).
+        EXPECT_LT(el, 5e-3) << ray.r - bottom << " " << ray.mu << " " << mu_s << " " << c;
+        EXPECT_LT(et, 5e-3) << ray.r - bottom << " " << ray.mu << " " << c;
+        worst_scattering = std::max(worst_scattering, el);
+        worst_transmittance = std::max(worst_transmittance, et);
+      }
+      EXPECT_EQ(lm[3], 0.0f);
+    }
+  }
+  std::printf("marched vs direct: worst relative difference %.2e (scattering), %.2e (T)\n",
+              worst_scattering, worst_transmittance);
 }
 
 TEST(ShaderFunctions, GroundAndSunDisk) {

@@ -4,10 +4,13 @@
 // that puts the reference's mean luminance at 1/2). The same comparison as
 // tests/test_gpu_vs_reference.cpp, at any size.
 //
-//   atmosphere-compare [--size 128] [--equirect-size 256x128] [--gpu-wavelengths 16]
+//   atmosphere-compare [--size 128] [--equirect-size 256x128] [--gpu-wavelengths 16 24]
 //                      [--mode spectral|rgb|both] [--shadow table|march]
-//                      [--view-samples 32] [--reference-wavelengths 48]
+//                      [--view-samples 16 32] [--reference-wavelengths 48]
 //                      [--reference-view-samples 256] [--preset earth]
+// --gpu-wavelengths and --view-samples take one or more values: every combination
+// is compared against the same reference render of each view (the expensive
+// part), one row each.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -35,10 +38,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Compare the GPU sky with the reference integrator over a suite of views"};
   int fisheye_size = 64;
   std::string equirect_size = "128x64";
-  int gpu_wavelengths = ColourSettings::kDefaultSpectralWavelengths;
+  std::vector<int> gpu_wavelengths = {ColourSettings::kDefaultSpectralWavelengths};
   std::string mode = "both";
   std::string shadow = "table";
-  int view_samples = DrawOptions{}.view_samples;
+  std::vector<int> view_samples = {DrawOptions{}.view_samples};
   int reference_wavelengths = 48;
   int reference_view_samples = ReferenceOptions{}.view_samples;
   int reference_shadow_samples = ReferenceOptions{}.shadow_samples;
@@ -47,7 +50,7 @@ int main(int argc, char** argv) {
   std::vector<double> altitudes = {0, 1000, 10000, 60000, 100000};
   app.add_option("--size", fisheye_size, "Fisheye size (square), pixels")->capture_default_str();
   app.add_option("--equirect-size", equirect_size, "Equirect size WxH")->capture_default_str();
-  app.add_option("--gpu-wavelengths", gpu_wavelengths, "Spectral mode wavelengths")
+  app.add_option("--gpu-wavelengths", gpu_wavelengths, "Spectral mode wavelengths (one or more)")
       ->capture_default_str();
   app.add_option("--mode", mode, "spectral, rgb or both")
       ->check(CLI::IsMember({"spectral", "rgb", "both"}))
@@ -55,7 +58,8 @@ int main(int argc, char** argv) {
   app.add_option("--shadow", shadow, "table or march")
       ->check(CLI::IsMember({"table", "march"}))
       ->capture_default_str();
-  app.add_option("--view-samples", view_samples, "GPU view-ray samples")->capture_default_str();
+  app.add_option("--view-samples", view_samples, "GPU view-ray samples (one or more)")
+      ->capture_default_str();
   app.add_option("--reference-wavelengths", reference_wavelengths)->capture_default_str();
   app.add_option("--reference-view-samples", reference_view_samples)->capture_default_str();
   app.add_option("--reference-shadow-samples", reference_shadow_samples)->capture_default_str();
@@ -82,9 +86,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<std::pair<std::string, ColourSettings>> modes;
-  if (mode != "rgb")
-    modes.emplace_back("spectral" + std::to_string(gpu_wavelengths),
-                       ColourSettings::spectral(gpu_wavelengths));
+  if (mode != "rgb") {
+    for (int n : gpu_wavelengths) {
+      modes.emplace_back("spectral" + std::to_string(n), ColourSettings::spectral(n));
+    }
+  }
   if (mode != "spectral") modes.emplace_back("rgb", ColourSettings::rgb());
 
   std::vector<SkyRenderer> renderers;
@@ -106,21 +112,38 @@ int main(int argc, char** argv) {
   reference_options.view_samples = reference_view_samples;
   reference_options.shadow_samples = reference_shadow_samples;
   const ReferenceIntegrator reference(*params, reference_options);
-  DrawOptions draw;
-  draw.view_samples = view_samples;
-  draw.shadow = shadow == "march" ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
+  // One row per (mode, view samples).
+  struct Variant {
+    size_t mode = 0;
+    DrawOptions draw;
+    std::string name;
+  };
+  std::vector<Variant> variants;
+  std::string samples_text;
+  for (int n : view_samples) samples_text += (samples_text.empty() ? "" : ",") + std::to_string(n);
+  for (size_t m = 0; m < modes.size(); ++m) {
+    for (int n : view_samples) {
+      Variant v;
+      v.mode = m;
+      v.draw.view_samples = n;
+      v.draw.shadow =
+          shadow == "march" ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
+      v.name = modes[m].first + (view_samples.size() > 1 ? "/v" + std::to_string(n) : "");
+      variants.push_back(v);
+    }
+  }
 
   std::printf(
       "GPU (%s) vs reference (%d wavelengths, %d view / %d shadow samples), preset %s, "
-      "GPU view samples %d, shadow %s\n",
+      "GPU view samples %s, shadow %s\n",
       context->description().c_str(), reference_wavelengths, reference_view_samples,
-      reference_shadow_samples, preset_name.c_str(), view_samples, shadow.c_str());
+      reference_shadow_samples, preset_name.c_str(), samples_text.c_str(), shadow.c_str());
   std::printf("%-9s %9s %6s %-11s %9s %9s %9s %8s %8s %8s\n", "camera", "alt_m", "sun", "mode",
               "mean_dL", "p99_dL", "max_dL", "mean_dE", "p99_dE", "max_dE");
   struct Worst {
     double mean = 0, p99 = 0, de_mean = 0, de_p99 = 0;
   };
-  std::vector<Worst> worst(modes.size());
+  std::vector<Worst> worst(variants.size());
   const auto begin = std::chrono::steady_clock::now();
   for (CameraModel model : {CameraModel::kFisheye, CameraModel::kEquirect}) {
     for (double altitude : altitudes) {
@@ -139,9 +162,11 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "atmosphere-compare: %s\n", target.message().c_str());
           return 1;
         }
-        for (size_t m = 0; m < modes.size(); ++m) {
+        for (size_t m = 0; m < variants.size(); ++m) {
           target->clear(0.0f);
-          if (Status s = renderers[m].draw(view, target->draw_target(), draw); !s) {
+          if (Status s =
+                  renderers[variants[m].mode].draw(view, target->draw_target(), variants[m].draw);
+              !s) {
             std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
             return 1;
           }
@@ -153,7 +178,7 @@ int main(int argc, char** argv) {
           const ImageDifference d = compare_images(*gpu, ref);
           std::printf("%-9s %9.0f %6.1f %-11s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
                       model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,
-                      modes[m].first.c_str(), 100 * d.mean_relative_luminance_error,
+                      variants[m].name.c_str(), 100 * d.mean_relative_luminance_error,
                       100 * d.p99_relative_luminance_error, 100 * d.max_relative_luminance_error,
                       d.mean_delta_e2000, d.p99_delta_e2000, d.max_delta_e2000);
           Worst& w = worst[m];
@@ -166,9 +191,9 @@ int main(int argc, char** argv) {
       }
     }
   }
-  for (size_t m = 0; m < modes.size(); ++m) {
+  for (size_t m = 0; m < variants.size(); ++m) {
     std::printf("worst %-11s mean_dL %.3f%%  p99_dL %.3f%%  mean_dE %.3f  p99_dE %.3f\n",
-                modes[m].first.c_str(), 100 * worst[m].mean, 100 * worst[m].p99, worst[m].de_mean,
+                variants[m].name.c_str(), 100 * worst[m].mean, 100 * worst[m].p99, worst[m].de_mean,
                 worst[m].de_p99);
   }
   std::printf("total %.1f s\n",

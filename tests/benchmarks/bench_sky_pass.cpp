@@ -3,6 +3,14 @@
 // the same RGBA32F target) measured in the same run, for the spectral (24
 // wavelengths) and RGB modes; and the transmittance table's CPU build time.
 //   build/tests/benchmarks/bench_sky_pass
+// Measured (llvmpipe, Mesa 22.3.6, LLVM 15, 2 shared cores; the ratio is the
+// number to compare, the milliseconds move with the machine's load), default
+// DrawOptions (32 view intervals):
+//   one march per band, view transmittance from two table lookups per node:
+//     rgb 2663 ms = 1479 x, spectral 12678 ms = 7040 x the empty pass (1.8 ms);
+//   one march for all bands, view transmittance from the column densities
+//   accumulated along it, Simpson's rule where the sunlight is smooth:
+//     rgb 957 ms = 607 x, spectral 2774 ms = 1760 x the empty pass (1.6 ms).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
