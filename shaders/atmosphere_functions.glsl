@@ -476,7 +476,10 @@ vec4 get_transmittance_to_nearest_atmosphere_boundary(IN(AtmosphereParameters) a
 float get_sun_visible_fraction(IN(AtmosphereParameters) atmosphere, float r, float mu_s) {
   float sin_h = atmosphere.bottom_radius / r;
   float cos_h = -get_horizon_distance(atmosphere, r) / r;
-  float x = clamp((mu_s - cos_h) / (sin_h * atmosphere.sun_angular_radius), -1.0f, 1.0f);
+  float x = (mu_s - cos_h) / (sin_h * atmosphere.sun_angular_radius);
+  // Exactly 1 or 0 off the horizon (asin(1) need not round to pi / 2 on a GPU).
+  if (x >= 1.0f) return 1.0f;
+  if (x <= -1.0f) return 0.0f;
   return clamp(0.5f + (x * sqrt(1.0f - x * x) + asin(x)) / kPi, 0.0f, 1.0f);
 }
 
@@ -655,27 +658,39 @@ void get_sun_visibility(IN(AtmosphereParameters) atmosphere, float r_t, float mu
   }
 }
 
-// One band's sun transmittance from get_sun_visibility's outputs (the same value
-// as get_transmittance_to_sun, or the marched one).
+// One band's optical depth along the shadow ray from get_sun_visibility's
+// outputs (the table's, or the marched one), and the sun's transmittance (the
+// same value as get_transmittance_to_sun, or the marched one).
+vec4 get_sun_optical_depth_of_band(IN(AtmosphereBand) band,
+                                   IN(sampler2DArray) transmittance_texture, int layer,
+                                   bool shadow_march, vec2 sun_uv, vec3 sun_column) {
+  if (shadow_march) return get_extinction(band, sun_column);
+  return texture(transmittance_texture, vec3(sun_uv, float(layer)));
+}
 vec4 get_sun_transmittance_of_band(IN(AtmosphereBand) band,
                                    IN(sampler2DArray) transmittance_texture, int layer,
                                    bool shadow_march, vec2 sun_uv, float sun_fraction,
                                    vec3 sun_column) {
   if (sun_fraction <= 0.0f) return vec4(0.0f);
-  if (shadow_march) return exp(-get_extinction(band, sun_column));
-  return exp(-texture(transmittance_texture, vec3(sun_uv, float(layer)))) * sun_fraction;
+  return exp(-get_sun_optical_depth_of_band(band, transmittance_texture, layer, shadow_march,
+                                            sun_uv, sun_column)) *
+         sun_fraction;
 }
 
 // The in-scattered radiance per unit length (W m^-2 sr^-1 nm^-1 m^-1) at a node
-// of one band: the view transmittance exp(-beta . C) from the column densities
-// `view_column` accumulated from the camera, times the sun's transmittance `sun`
-// and irradiance, times the scattering coefficients at the densities rho and
-// their phase functions (rayleigh_phase, mie_phase, sr^-1, for the ray's nu).
+// of one band: the transmittance exp(-(beta . C + tau_sun)) along the view ray
+// (the column densities `view_column` accumulated from the camera) and the
+// shadow ray (`sun_optical_depth`), one exponential for both, times the visible
+// part of the sun's disk and its irradiance, times the scattering coefficients
+// at the densities rho and their phase functions (rayleigh_phase, mie_phase,
+// sr^-1, for the ray's nu).
 vec4 get_single_scattering_integrand(IN(AtmosphereBand) band, vec3 view_column, vec3 rho,
-                                     vec4 sun, float rayleigh_phase, float mie_phase) {
-  vec4 scattering = band.rayleigh_scattering * (rho.x * rayleigh_phase) +
-                    band.mie_scattering * (rho.y * mie_phase);
-  return exp(-get_extinction(band, view_column)) * sun * band.solar_irradiance * scattering;
+                                     vec4 sun_optical_depth, float sun_fraction,
+                                     float rayleigh_phase, float mie_phase) {
+  vec4 scattering = band.rayleigh_scattering * (rho.x * rayleigh_phase * sun_fraction) +
+                    band.mie_scattering * (rho.y * mie_phase * sun_fraction);
+  return exp(-(get_extinction(band, view_column) + sun_optical_depth)) * band.solar_irradiance *
+         scattering;
 }
 
 // Adds node i's integrand g to the march's quadrature `sum`. The base rule is the
@@ -752,9 +767,13 @@ void compute_single_scattering_marched(IN(AtmosphereParameters) atmosphere,
     get_sun_visibility(atmosphere, r_t, mu_s_t, shadow_march, shadow_samples, sun_uv,
                        sun_fraction, sun_column);
     bool lit = sun_fraction >= 1.0f;
-    vec4 sun = get_sun_transmittance_of_band(band, transmittance_texture, layer, shadow_march,
-                                             sun_uv, sun_fraction, sun_column);
-    vec4 g = get_single_scattering_integrand(band, column, rho, sun, rayleigh_phase, mie_phase);
+    vec4 g = vec4(0.0f);
+    if (sun_fraction > 0.0f) {
+      vec4 sun_optical_depth = get_sun_optical_depth_of_band(
+          band, transmittance_texture, layer, shadow_march, sun_uv, sun_column);
+      g = get_single_scattering_integrand(band, column, rho, sun_optical_depth, sun_fraction,
+                                          rayleigh_phase, mie_phase);
+    }
     accumulate_view_march_node(g, i, simpson, t - t_prev, t_next - t, lit, pair_lit, sum,
                                pending);
     pair_lit = i % 2 == 0 ? lit : pair_lit && lit;

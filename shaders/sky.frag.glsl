@@ -171,11 +171,10 @@ void main() {
       bool lit = sun_fraction >= 1.0f;
       if (sun_fraction > 0.0f) {
         for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
-          vec4 sun = get_sun_transmittance_of_band(u_bands[band], u_transmittance, band,
-                                                   u_shadow_march, sun_uv, sun_fraction,
-                                                   sun_column);
-          vec4 g = get_single_scattering_integrand(u_bands[band], column, rho, sun,
-                                                   rayleigh_phase, mie_phase);
+          vec4 sun_optical_depth = get_sun_optical_depth_of_band(
+              u_bands[band], u_transmittance, band, u_shadow_march, sun_uv, sun_column);
+          vec4 g = get_single_scattering_integrand(u_bands[band], column, rho, sun_optical_depth,
+                                                   sun_fraction, rayleigh_phase, mie_phase);
           accumulate_view_march_node(g, i, simpson, t - t_prev, t_next - t, lit, pair_lit,
                                      sum[band], pending[band]);
         }

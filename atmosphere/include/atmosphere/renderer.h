@@ -82,9 +82,12 @@ struct ColourSettings {
   static ColourSettings spectral(int count = kDefaultSpectralWavelengths);
 
   // The default of spectral(): the fewest uniform wavelengths that meet mean <= 1%
-  // and p99 <= 3% relative luminance error against the 48-wavelength reference over
-  // the view suite of tests/test_gpu_vs_reference.cpp (measured worst cases at
-  // 32 px: 12 -> 1.3% / 5.8%, 16 -> 1.4% / 3.3%, 24 -> 0.40% / 1.4%).
+  // and p99 <= 3% relative luminance error and p99 CIEDE2000 <= 1 against the
+  // 48-wavelength reference over the view suite of tests/test_gpu_vs_reference.cpp
+  // (measured worst cases, default DrawOptions, with atmosphere-compare --size 48
+  // --equirect-size 64x32 --gpu-wavelengths 12 16 20 24: 12 -> 1.09% / 6.1% / dE
+  // 1.59, 16 -> 1.49% / 3.5% / 1.00, 20 -> 0.53% / 2.1% / 1.06, 24 -> 0.29% / 1.5%
+  // / 0.76).
   static constexpr int kDefaultSpectralWavelengths = 24;
   static constexpr int kMaxWavelengths = 64;
 };
@@ -125,7 +128,11 @@ struct DrawOptions {
   double exposure = kDefaultExposure;  // cd^-1 m^2, for kToneMappedSrgb
   OutputMode output = OutputMode::kLinear;
   ShadowMode shadow = ShadowMode::kTransmittanceTable;
-  int view_samples = 32;    // quadrature nodes along each view ray, [1, 1024]
+  // Quadrature intervals along each view ray, [1, 1024], in 8 segments crowded
+  // around the ray's lowest point (Simpson's rule when each segment gets an even
+  // number). 32 meets the spectral targets above; 16 does not (p99 4.5% at
+  // twilight), 24 (odd per segment: trapezoid rule) does with less margin.
+  int view_samples = 32;
   int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
   bool sun_disk = true;
   bool ground = true;
