@@ -138,12 +138,12 @@ void main() {
     bool simpson = samples_per_segment % 2 == 0;
     float rayleigh_phase = rayleigh_phase_function(nu);
     float mie_phase = mie_phase_function(u_atmosphere, nu);
-    vec4 sum[ATMOSPHERE_BANDS];
-    vec4 pending[ATMOSPHERE_BANDS];
-    for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
-      sum[band] = vec4(0.0f);
-      pending[band] = vec4(0.0f);
-    }
+    // The quadrature is linear and its rule (Simpson or trapezoid per pair of
+    // intervals) is the same for every band, so the bands' integrands are summed
+    // into linear sRGB at each node and a single sum (and Simpson's pending
+    // correction) is kept, in .rgb: no per-band accumulators.
+    vec4 sum = vec4(0.0f);
+    vec4 pending = vec4(0.0f);
     bool pair_lit = false;
     vec3 column = vec3(0.0f);
     // The densities are computed one node ahead, for the column step.
@@ -168,20 +168,23 @@ void main() {
       vec3 sun_column;
       get_sun_visibility(u_atmosphere, r_t, mu_s_t, u_shadow_march, u_shadow_samples, sun_uv,
                          sun_fraction, sun_column);
-      bool lit = sun_fraction >= 1.0f;
+      bool lit = is_sunlight_smooth(u_atmosphere, r_t, mu_s_t);
       if (sun_fraction > 0.0f) {
+        vec3 g_rgb = vec3(0.0f);
         for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
           vec4 sun_optical_depth = get_sun_optical_depth_of_band(
               u_bands[band], u_transmittance, band, u_shadow_march, sun_uv, sun_column);
           vec4 g = get_single_scattering_integrand(u_bands[band], column, rho, sun_optical_depth,
                                                    sun_fraction, rayleigh_phase, mie_phase);
-          accumulate_view_march_node(g, i, simpson, t - t_prev, t_next - t, lit, pair_lit,
-                                     sum[band], pending[band]);
+          g_rgb += vec3(dot(u_weight_r[band], g), dot(u_weight_g[band], g),
+                        dot(u_weight_b[band], g));
         }
+        accumulate_view_march_node(vec4(g_rgb, 0.0f), i, simpson, t - t_prev, t_next - t, lit,
+                                   pair_lit, sum, pending);
       } else if (simpson && i % 2 == 0) {
         // In the planet's shadow no band receives sunlight: g = 0, and the pair
         // that ends here was not lit throughout, so its correction is dropped.
-        for (int band = 0; band < ATMOSPHERE_BANDS; ++band) pending[band] = vec4(0.0f);
+        pending = vec4(0.0f);
       }
       pair_lit = i % 2 == 0 ? lit : pair_lit && lit;
       rho_prev2 = rho_prev;
@@ -204,18 +207,19 @@ void main() {
       ground_uv = get_transmittance_texture_uv_from_r_mu(u_atmosphere,
                                                          u_atmosphere.bottom_radius, mu_s_ground);
     }
-    for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
-      vec4 l = sum[band];
-      if (ground || sun_disk) {
+    rgb = sum.rgb;
+    if (ground || sun_disk) {
+      for (int band = 0; band < ATMOSPHERE_BANDS; ++band) {
         vec4 view_transmittance = exp(-get_extinction(u_bands[band], column));
+        vec4 l = vec4(0.0f);
         if (ground) {
           vec4 sun = get_sun_transmittance_of_band(u_bands[band], u_transmittance, band, false,
                                                    ground_uv, ground_fraction, vec3(0.0f));
           l += get_ground_radiance(u_bands[band], sun, mu_s_ground, view_transmittance);
         }
         if (sun_disk) l += get_sun_disk_radiance(u_atmosphere, u_bands[band], view_transmittance);
+        rgb += vec3(dot(u_weight_r[band], l), dot(u_weight_g[band], l), dot(u_weight_b[band], l));
       }
-      rgb += vec3(dot(u_weight_r[band], l), dot(u_weight_g[band], l), dot(u_weight_b[band], l));
     }
   }
   if (u_output == 1) {
