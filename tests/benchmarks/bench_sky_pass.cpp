@@ -3,14 +3,16 @@
 // the same RGBA32F target) measured in the same run, for the spectral (24
 // wavelengths) and RGB modes; and the transmittance table's CPU build time.
 //   build/tests/benchmarks/bench_sky_pass
-// Measured (llvmpipe, Mesa 22.3.6, LLVM 15, 2 shared cores; the ratio is the
-// number to compare, the milliseconds move with the machine's load), default
-// DrawOptions (32 view intervals):
-//   one march per band, view transmittance from two table lookups per node:
-//     rgb 2663 ms = 1479 x, spectral 12678 ms = 7040 x the empty pass (1.8 ms);
-//   one march for all bands, view transmittance from the column densities
-//   accumulated along it, Simpson's rule where the sunlight is smooth:
-//     rgb 957 ms = 607 x, spectral 2774 ms = 1760 x the empty pass (1.6 ms).
+// Measured (llvmpipe, Mesa 22.3.6, LLVM 15, 2 cores shared with other work; the
+// ratio is the number to compare, the milliseconds move with the machine's
+// load), default DrawOptions (32 view intervals), two interleaved runs each:
+//   before: one march per band, view transmittance from two table lookups per
+//   node: rgb 2498 / 2426 ms = 1358 / 1543 x, spectral 12393 / 12434 ms =
+//   6736 / 7910 x the empty pass (1.8 / 1.6 ms);
+//   now: one march for all bands, view transmittance from the column densities
+//   accumulated along it, Simpson's rule where the sunlight is smooth: rgb
+//   1045 / 817 ms = 600 / 510 x, spectral 3297 / 2727 ms = 1892 / 1703 x the
+//   empty pass (1.7 / 1.6 ms).
 #include <benchmark/benchmark.h>
 
 #include <chrono>

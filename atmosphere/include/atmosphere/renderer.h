@@ -84,10 +84,10 @@ struct ColourSettings {
   // The default of spectral(): the fewest uniform wavelengths that meet mean <= 1%
   // and p99 <= 3% relative luminance error and p99 CIEDE2000 <= 1 against the
   // 48-wavelength reference over the view suite of tests/test_gpu_vs_reference.cpp
-  // (measured worst cases, default DrawOptions, with atmosphere-compare --size 48
-  // --equirect-size 64x32 --gpu-wavelengths 12 16 20 24: 12 -> 1.09% / 6.1% / dE
-  // 1.59, 16 -> 1.49% / 3.5% / 1.00, 20 -> 0.53% / 2.1% / 1.06, 24 -> 0.29% / 1.5%
-  // / 0.76).
+  // (measured worst cases over the views, default DrawOptions, atmosphere-compare
+  // --size 48 --equirect-size 64x32 --gpu-wavelengths 16 20 24: mean / p99 / p99
+  // dE00 16 -> 1.35% / 2.9% / 0.89, 20 -> 0.43% / 1.4% / 1.06, 24 -> 0.21% /
+  // 1.3% / 0.63).
   static constexpr int kDefaultSpectralWavelengths = 24;
   static constexpr int kMaxWavelengths = 64;
 };
@@ -130,8 +130,9 @@ struct DrawOptions {
   ShadowMode shadow = ShadowMode::kTransmittanceTable;
   // Quadrature intervals along each view ray, [1, 1024], in 8 segments crowded
   // around the ray's lowest point (Simpson's rule when each segment gets an even
-  // number). 32 meets the spectral targets above; 16 does not (p99 4.5% at
-  // twilight), 24 (odd per segment: trapezoid rule) does with less margin.
+  // number). The fewest that meet the spectral targets above with 24 wavelengths
+  // (measured as above: 16 -> p99 5.7%, 24 (3 per segment, trapezoid rule) ->
+  // p99 2.0% but p99 dE00 1.06, 32 -> p99 1.3%, dE00 0.63).
   int view_samples = 32;
   int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
   bool sun_disk = true;
