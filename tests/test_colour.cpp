@@ -51,6 +51,14 @@ TEST(Colour, WeightsReproduceTheCmfForASampledSpectrum) {
   EXPECT_NEAR(xyz.z, expected.z, 1e-9 * expected.z);
 }
 
+TEST(Colour, WeightsFollowTheOrderOfTheWavelengths) {
+  const auto sorted = spectrum_to_xyz_weights({440.0, 550.0, 680.0});
+  const auto shuffled = spectrum_to_xyz_weights({680.0, 440.0, 550.0});
+  EXPECT_EQ(shuffled[0], sorted[2]);
+  EXPECT_EQ(shuffled[1], sorted[0]);
+  EXPECT_EQ(shuffled[2], sorted[1]);
+}
+
 TEST(Colour, D65WhiteIsSrgbWhite) {
   // The matrices are given to 7 digits.
   const glm::dvec3 rgb = xyz_to_linear_srgb({0.95047, 1.0, 1.08883});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "atmosphere/spectral_data.h"
 #include "atmosphere/spectrum.h"
@@ -9,7 +10,10 @@
 
 namespace atmosphere {
 
-std::vector<glm::dvec3> spectrum_to_xyz_weights(const std::vector<double>& wavelengths_nm) {
+namespace {
+
+// The weights for sorted wavelengths.
+std::vector<glm::dvec3> sorted_spectrum_to_xyz_weights(const std::vector<double>& wavelengths_nm) {
   const size_t n = wavelengths_nm.size();
   std::vector<glm::dvec3> weights(n, glm::dvec3(0.0));
   if (n == 0) return weights;
@@ -36,6 +40,21 @@ std::vector<glm::dvec3> spectrum_to_xyz_weights(const std::vector<double>& wavel
       weights[i] += f * w;
     }
   }
+  return weights;
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> spectrum_to_xyz_weights(const std::vector<double>& wavelengths_nm) {
+  std::vector<size_t> order(wavelengths_nm.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return wavelengths_nm[a] < wavelengths_nm[b]; });
+  std::vector<double> sorted(order.size());
+  for (size_t i = 0; i < order.size(); ++i) sorted[i] = wavelengths_nm[order[i]];
+  const std::vector<glm::dvec3> sorted_weights = sorted_spectrum_to_xyz_weights(sorted);
+  std::vector<glm::dvec3> weights(order.size());
+  for (size_t i = 0; i < order.size(); ++i) weights[order[i]] = sorted_weights[i];
   return weights;
 }
 

@@ -14,20 +14,6 @@ namespace atmosphere {
 
 namespace {
 
-// spectrum_to_xyz_weights for wavelengths in any order (it wants them sorted).
-std::vector<glm::dvec3> hat_weights(const std::vector<double>& wavelengths_nm) {
-  std::vector<size_t> order(wavelengths_nm.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](size_t a, size_t b) { return wavelengths_nm[a] < wavelengths_nm[b]; });
-  std::vector<double> sorted(order.size());
-  for (size_t i = 0; i < order.size(); ++i) sorted[i] = wavelengths_nm[order[i]];
-  const std::vector<glm::dvec3> w = spectrum_to_xyz_weights(sorted);
-  std::vector<glm::dvec3> out(w.size());
-  for (size_t i = 0; i < order.size(); ++i) out[order[i]] = w[i];
-  return out;
-}
-
 // Solves a x = b for each of the three right-hand sides (columns of b) by Gaussian
 // elimination with partial pivoting; a is n x n, row-major, symmetric positive
 // definite here (normal equations plus a ridge), so pivoting is only a safeguard.
@@ -143,7 +129,7 @@ SkyColourFit fit_sky_xyz_weights(const AtmosphereParams& params,
 
   // Weighted normal equations of the three (X, Y, Z) least-squares problems,
   // which share their matrix, plus the ridge toward the hat weights.
-  const std::vector<glm::dvec3> prior = hat_weights(wavelengths_nm);
+  const std::vector<glm::dvec3> prior = spectrum_to_xyz_weights(wavelengths_nm);
   const size_t count = training.samples.size();
   std::vector<double> robust_weight(count, 1.0);
   auto residual = [&](const std::vector<glm::dvec3>& w, size_t t) {

@@ -10,7 +10,8 @@
 namespace atmosphere {
 
 // Weights w_i such that XYZ = sum_i w_i L(lambda_i), for radiance samples L in
-// W m^-2 sr^-1 nm^-1 at `wavelengths_nm` (sorted). The spectrum is reconstructed
+// W m^-2 sr^-1 nm^-1 at `wavelengths_nm` (distinct, in any order; the weights
+// come in the same order). The spectrum is reconstructed
 // piecewise-linearly between the samples (constant beyond the ends) and integrated
 // against the 5 nm CIE table, times 683 lm/W, so Y is a luminance in cd m^-2.
 std::vector<glm::dvec3> spectrum_to_xyz_weights(const std::vector<double>& wavelengths_nm);

@@ -64,20 +64,12 @@ std::string RenderReport::summary() const {
 
 namespace {
 
-// Linear sRGB weights of each wavelength (any order, distinct): the CIE XYZ
-// weights of spectrum_to_xyz_weights (which wants them sorted) through the
+// Linear sRGB weights of each wavelength: the CIE XYZ weights through the
 // XYZ -> linear sRGB matrix, which is linear and so folds into the weights.
 std::vector<glm::dvec3> rgb_weights(const std::vector<double>& wavelengths_nm) {
-  std::vector<size_t> order(wavelengths_nm.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](size_t a, size_t b) { return wavelengths_nm[a] < wavelengths_nm[b]; });
-  std::vector<double> sorted(order.size());
-  for (size_t i = 0; i < order.size(); ++i) sorted[i] = wavelengths_nm[order[i]];
-  const std::vector<glm::dvec3> xyz = spectrum_to_xyz_weights(sorted);
-  std::vector<glm::dvec3> out(wavelengths_nm.size());
-  for (size_t i = 0; i < order.size(); ++i) out[order[i]] = xyz_to_linear_srgb(xyz[i]);
-  return out;
+  std::vector<glm::dvec3> weights = spectrum_to_xyz_weights(wavelengths_nm);
+  for (glm::dvec3& w : weights) w = xyz_to_linear_srgb(w);
+  return weights;
 }
 
 Status check_colour(const ColourSettings& colour) {
