@@ -13,6 +13,7 @@
 #include "atmosphere/profile.h"
 #include "atmosphere/spectral_data.h"
 #include "atmosphere/units.h"
+#include "support/message_lines.h"
 
 namespace atmosphere {
 namespace {
@@ -20,13 +21,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
+using testing::has_line_with_all;
+using testing::lines_of;
 
 // validate() fails and one line of its message holds every one of `parts` (the
 // field's path, its value and its valid range).
@@ -34,14 +30,7 @@ std::vector<std::string> lines_of(const std::string& text) {
                                       const std::vector<std::string>& parts) {
   const Status status = validate(params);
   if (status.ok()) return ::testing::AssertionFailure() << "validate() accepted the parameters";
-  for (const auto& line : lines_of(status.message())) {
-    bool all = true;
-    for (const auto& part : parts) all = all && line.find(part) != std::string::npos;
-    if (all) return ::testing::AssertionSuccess();
-  }
-  std::string wanted;
-  for (const auto& part : parts) wanted += "[" + part + "] ";
-  return ::testing::AssertionFailure() << "no line holds " << wanted << "in:\n" << status.message();
+  return has_line_with_all(status.message(), parts);
 }
 
 size_t problem_count(const AtmosphereParams& params) {

@@ -13,19 +13,15 @@
 
 #include "atmosphere/params.h"
 #include "atmosphere/spectral_data.h"
+#include "support/message_lines.h"
 
 namespace atmosphere {
 namespace {
 
 const std::string kSourceDir = ATMOSPHERE_SOURCE_DIR;
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
+using testing::has_line_with_all;
+using testing::lines_of;
 
 // Parsing fails and one line of the message holds every one of `parts`.
 ::testing::AssertionResult FailsWith(const std::string& json,
@@ -37,14 +33,7 @@ std::vector<std::string> lines_of(const std::string& text) {
       return ::testing::AssertionFailure() << "line without the source name: " << line;
     }
   }
-  for (const auto& line : lines_of(r.message())) {
-    bool all = true;
-    for (const auto& part : parts) all = all && line.find(part) != std::string::npos;
-    if (all) return ::testing::AssertionSuccess();
-  }
-  std::string wanted;
-  for (const auto& part : parts) wanted += "[" + part + "] ";
-  return ::testing::AssertionFailure() << "no line holds " << wanted << "in:\n" << r.message();
+  return has_line_with_all(r.message(), parts);
 }
 
 AtmosphereParams Parse(const std::string& json) {
