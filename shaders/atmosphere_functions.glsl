@@ -811,10 +811,18 @@ vec4 get_ground_radiance(IN(AtmosphereBand) band, vec4 sun, float mu_s_ground,
   return band.ground_albedo * (1.0f / kPi) * band.solar_irradiance * sun *
          max(mu_s_ground, 0.0f) * view_transmittance;
 }
+// The solid angle of the sun's disk, 2 pi (1 - cos alpha) sr, written as
+// 4 pi sin^2(alpha / 2): in float, 1 - cos(0.0047) keeps only ~0.5% of its digits.
+// The disk's mean radiance is the solar irradiance over this solid angle, as in
+// the reference integrator.
+float sun_disk_solid_angle(float alpha) {
+  float s = sin(0.5f * alpha);
+  return 4.0f * kPi * s * s;
+}
 vec4 get_sun_disk_radiance(IN(AtmosphereParameters) atmosphere, IN(AtmosphereBand) band,
                            vec4 view_transmittance) {
-  float alpha = atmosphere.sun_angular_radius;
-  return band.solar_irradiance / (kPi * alpha * alpha) * view_transmittance;
+  return band.solar_irradiance / sun_disk_solid_angle(atmosphere.sun_angular_radius) *
+         view_transmittance;
 }
 
 // ---------------------------------------------------------------------------
@@ -835,23 +843,20 @@ vec4 compute_ground_radiance(IN(AtmosphereParameters) atmosphere, IN(AtmosphereB
   float mu_s_g = cosine_at_distance(r, mu_s, nu, d, r_g);
   vec4 sun = get_transmittance_to_sun(atmosphere, transmittance_texture, layer, r_g, mu_s_g);
   vec4 view = get_transmittance(atmosphere, transmittance_texture, layer, r, mu, d, true);
-  return band.ground_albedo * (1.0f / kPi) * band.solar_irradiance * sun * max(mu_s_g, 0.0f) *
-         view;
+  return get_ground_radiance(band, sun, mu_s_g, view);
 }
 
 // Radiance of the sun's disk seen from (r, mu) when the view direction is within
 // the sun's angular radius alpha of it (nu >= cos alpha) and the ray does not meet
-// the ground: the disk's mean radiance E_sun / (pi alpha^2) (the disk's solid
-// angle is pi alpha^2 for a small alpha), times the transmittance along the view
-// ray to the top. Zero elsewhere.
+// the ground: the disk's mean radiance E_sun / sun_disk_solid_angle(alpha), times
+// the transmittance along the view ray to the top. Zero elsewhere.
 vec4 compute_sun_disk_radiance(IN(AtmosphereParameters) atmosphere, IN(AtmosphereBand) band,
                                IN(sampler2DArray) transmittance_texture, int layer, float r,
                                float mu, float nu) {
   if (nu < cos(atmosphere.sun_angular_radius) || ray_intersects_ground(atmosphere, r, mu)) {
     return vec4(0.0f);
   }
-  float alpha = atmosphere.sun_angular_radius;
-  return band.solar_irradiance / (kPi * alpha * alpha) *
-         get_transmittance_to_top_atmosphere_boundary(atmosphere, transmittance_texture, layer,
-                                                      r, mu);
+  return get_sun_disk_radiance(atmosphere, band,
+                               get_transmittance_to_top_atmosphere_boundary(
+                                   atmosphere, transmittance_texture, layer, r, mu));
 }

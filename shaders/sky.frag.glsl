@@ -114,9 +114,8 @@ void main() {
   if (!in_atmosphere) {
     // Empty space: only the unattenuated sun disk.
     if (u_sun_disk && nu >= cos(u_atmosphere.sun_angular_radius)) {
-      float alpha = u_atmosphere.sun_angular_radius;
       for (int k = 0; k < ATMOSPHERE_BANDS; ++k) {
-        vec4 l = u_bands[k].solar_irradiance / (kPi * alpha * alpha);
+        vec4 l = get_sun_disk_radiance(u_atmosphere, u_bands[k], vec4(1.0f));
         rgb += vec3(dot(u_weight_r[k], l), dot(u_weight_g[k], l), dot(u_weight_b[k], l));
       }
     }

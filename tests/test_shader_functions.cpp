@@ -540,7 +540,8 @@ TEST(ShaderFunctions, GroundAndSunDisk) {
                            f.band.solar_irradiance[c] * sun_at_ground[c] * view[c];
     EXPECT_NEAR(ground[c], expected, 1e-5f * expected);
   }
-  // The sun disk: E / (pi alpha^2) * T inside the disk, nothing outside.
+  // The sun disk: E / (2 pi (1 - cos alpha)) * T inside the disk (the reference's
+  // radiance, here in double), nothing outside.
   const float alpha = f.atmosphere.sun_angular_radius;
   const sh::vec4 disk =
       sh::compute_sun_disk_radiance(f.atmosphere, f.band, f.sampler, 0, r, 0.5f, 1.0f);
@@ -548,7 +549,8 @@ TEST(ShaderFunctions, GroundAndSunDisk) {
       sh::get_transmittance_to_top_atmosphere_boundary(f.atmosphere, f.sampler, 0, r, 0.5f);
   for (int c = 0; c < 3; ++c) {
     const float expected =
-        f.band.solar_irradiance[c] / (static_cast<float>(kPi) * alpha * alpha) * t[c];
+        static_cast<float>(f.band.solar_irradiance[c] /
+                           (2.0 * kPi * (1.0 - std::cos(static_cast<double>(alpha)))) * t[c]);
     EXPECT_NEAR(disk[c], expected, 1e-5f * expected);
   }
   EXPECT_EQ(sh::compute_sun_disk_radiance(f.atmosphere, f.band, f.sampler, 0, r, 0.5f,
