@@ -7,8 +7,7 @@ include(GoogleTest)
 file(GLOB ATMOSPHERE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 file(GLOB ATMOSPHERE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 
-add_library(atmosphere_test_support STATIC ${ATMOSPHERE_TEST_SUPPORT}
-                                           ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp)
+add_library(atmosphere_test_support STATIC ${ATMOSPHERE_TEST_SUPPORT})
 target_include_directories(atmosphere_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/atmosphere/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(atmosphere_test_support PUBLIC atmosphere::atmosphere atmosphere::headless
