@@ -12,6 +12,26 @@ glm::dvec3 direction_from_angles(double elevation_rad, double azimuth_rad) {
   return {c * std::cos(azimuth_rad), c * std::sin(azimuth_rad), std::sin(elevation_rad)};
 }
 
+glm::dvec3 camera_position(double bottom_radius_m, const SkyView& view) {
+  return {0.0, 0.0, bottom_radius_m + view.altitude_m};
+}
+
+glm::dvec3 sun_direction(const SkyView& view) {
+  return direction_from_angles(view.sun_elevation_rad, view.sun_azimuth_rad);
+}
+
+glm::dvec3 camera_forward(const Camera& camera) {
+  switch (camera.model) {
+    case CameraModel::kPerspective:
+      return direction_from_angles(camera.pitch_rad, camera.yaw_rad);
+    case CameraModel::kFisheye:
+      return {0.0, 0.0, 1.0};
+    case CameraModel::kEquirect:
+      return direction_from_angles(0.0, camera.yaw_rad);
+  }
+  return {0.0, 0.0, 1.0};
+}
+
 std::optional<glm::dvec3> view_direction(const Camera& camera, double x, double y) {
   const double w = camera.width;
   const double h = camera.height;

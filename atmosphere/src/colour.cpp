@@ -66,6 +66,28 @@ glm::dvec3 spectrum_to_xyz(const std::vector<glm::dvec3>& weights,
   return xyz;
 }
 
+std::vector<glm::dvec3> transmittance_to_linear_srgb_weights(
+    const std::vector<glm::dvec3>& xyz_weights) {
+  std::vector<glm::dvec3> m(xyz_weights.size());
+  glm::dvec3 total(0.0);
+  for (size_t i = 0; i < m.size(); ++i) {
+    m[i] = xyz_to_linear_srgb(xyz_weights[i]);
+    total += m[i];
+  }
+  // Equal-energy white has a positive sRGB in every channel, so the totals are
+  // positive for any set of samples that covers the visible range.
+  for (glm::dvec3& w : m) w /= total;
+  return m;
+}
+
+glm::dvec3 transmittance_to_linear_srgb(const std::vector<glm::dvec3>& weights,
+                                        const std::vector<double>& transmittance) {
+  glm::dvec3 t(0.0);
+  for (size_t i = 0; i < weights.size() && i < transmittance.size(); ++i)
+    t += weights[i] * transmittance[i];
+  return t;
+}
+
 glm::dvec3 xyz_to_linear_srgb(const glm::dvec3& c) {
   return {3.2404542 * c.x - 1.5371385 * c.y - 0.4985314 * c.z,
           -0.9692660 * c.x + 1.8760108 * c.y + 0.0415560 * c.z,

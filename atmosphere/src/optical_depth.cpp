@@ -18,6 +18,17 @@ SampledAtmosphere sample_atmosphere(const AtmosphereParams& params,
       params.ozone ? params.ozone->absorption_per_m.sample(wavelengths_nm) : zero;
   s.ground_albedo = params.ground_albedo.sample(wavelengths_nm);
   s.solar_irradiance = params.solar_irradiance.sample(wavelengths_nm);
+  s.fog_extinction_per_m = zero;
+  s.fog_scattering_per_m = zero;
+  s.fog_ambient_radiance = zero;
+  if (params.fog && params.fog->mode == FogMode::kMedium) {
+    s.fog_extinction_per_m = params.fog->extinction_per_m.sample(wavelengths_nm);
+    const std::vector<double> albedo = params.fog->albedo.sample(wavelengths_nm);
+    for (size_t i = 0; i < wavelengths_nm.size(); ++i) {
+      s.fog_scattering_per_m[i] = albedo[i] * s.fog_extinction_per_m[i];
+    }
+    s.fog_ambient_radiance = params.fog->ambient_radiance.sample(wavelengths_nm);
+  }
   return s;
 }
 

@@ -25,14 +25,6 @@ ReferenceIntegrator::ReferenceIntegrator(const AtmosphereParams& params, Referen
       sampled_(sample_atmosphere(params_, options_.wavelengths_nm)),
       xyz_weights_(spectrum_to_xyz_weights(options_.wavelengths_nm)) {}
 
-glm::dvec3 camera_position(const AtmosphereParams& params, const SkyView& view) {
-  return {0.0, 0.0, params.bottom_radius_m + view.altitude_m};
-}
-
-glm::dvec3 sun_direction(const SkyView& view) {
-  return direction_from_angles(view.sun_elevation_rad, view.sun_azimuth_rad);
-}
-
 namespace {
 
 double mie_phase(const MieMedium& mie, double nu) {
@@ -148,7 +140,7 @@ Image ReferenceIntegrator::render(const SkyView& view, ReferenceCost* cost,
                                   const std::function<void(double)>& progress) const {
   const auto begin = std::chrono::steady_clock::now();
   Image image(view.camera.width, view.camera.height);
-  const glm::dvec3 position = camera_position(params_, view);
+  const glm::dvec3 position = camera_position(params_.bottom_radius_m, view);
   const glm::dvec3 sun = sun_direction(view);
   const int height = view.camera.height;
   std::atomic<int> next_row{0};

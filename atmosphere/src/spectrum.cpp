@@ -67,6 +67,16 @@ std::vector<double> SpectrumSpec::sample(const std::vector<double>& wavelengths_
   return out;
 }
 
+double SpectrumSpec::max_value() const {
+  double m = std::max(at(kMinWavelengthNm), at(kMaxWavelengthNm));
+  if (kind == Kind::kTable) {
+    for (size_t i = 0; i < nm.size() && i < values.size(); ++i) {
+      if (nm[i] > kMinWavelengthNm && nm[i] < kMaxWavelengthNm) m = std::max(m, values[i]);
+    }
+  }
+  return m;
+}
+
 SpectrumSpec SpectrumSpec::scaled(double factor) const {
   SpectrumSpec spec = *this;
   spec.value *= factor;

@@ -64,7 +64,7 @@ int run_probe(CLI::App& app, ProbeArgs& args) {
   view.altitude_m = args.altitude_m;
   view.sun_elevation_rad = atmosphere::radians(90.0 - args.sun_zenith_deg);
   view.sun_azimuth_rad = atmosphere::radians(args.sun_azimuth_deg);
-  const glm::dvec3 position = atmosphere::camera_position(*params, view);
+  const glm::dvec3 position = atmosphere::camera_position(params->bottom_radius_m, view);
   const glm::dvec3 sun = atmosphere::sun_direction(view);
   const glm::dvec3 direction = atmosphere::direction_from_angles(
       atmosphere::radians(90.0 - args.view_zenith_deg), atmosphere::radians(args.view_azimuth_deg));

@@ -44,4 +44,13 @@ struct SkyView {
   double sun_azimuth_rad = 0.0;
 };
 
+// The camera's planet-centred position, m: (0, 0, bottom_radius_m + altitude).
+glm::dvec3 camera_position(double bottom_radius_m, const SkyView& view);
+// The unit direction toward the sun.
+glm::dvec3 sun_direction(const SkyView& view);
+// The direction through the image's centre: the perspective camera's forward
+// axis, the fisheye's zenith, the equirect's (yaw, elevation 0). The GL fog
+// modes measure eye-plane depth along it.
+glm::dvec3 camera_forward(const Camera& camera);
+
 }  // namespace atmosphere

@@ -24,6 +24,18 @@ glm::dvec3 xyz_to_linear_srgb(const glm::dvec3& xyz);
 glm::dvec3 linear_srgb_to_xyz(const glm::dvec3& rgb);
 double luminance_of_linear_srgb(const glm::dvec3& rgb);
 
+// How a spectral transmittance T(lambda) acts on a colour given in linear sRGB
+// (a scene point seen through the air, a fog): channel c of the colour is
+// multiplied by the transmittance of equal-energy white light as channel c sees
+// it, T_c = sum_i m_ic T(lambda_i) with m_ic = (M w_i)_c / sum_j (M w_j)_c, for
+// the XYZ weights w_i of the samples (spectrum_to_xyz_weights, or fitted ones)
+// and M the XYZ -> linear sRGB matrix. A grey T gives T_c = T exactly. Returns
+// the m_i (x, y, z = red, green, blue), in the order of `xyz_weights`.
+std::vector<glm::dvec3> transmittance_to_linear_srgb_weights(
+    const std::vector<glm::dvec3>& xyz_weights);
+glm::dvec3 transmittance_to_linear_srgb(const std::vector<glm::dvec3>& weights,
+                                        const std::vector<double>& transmittance);
+
 // Tone map for display: 1 - exp(-exposure * x) per channel (exposure in
 // cd^-1 m^2). It is monotonic, maps 0 to 0 and saturates smoothly toward 1.
 constexpr double kDefaultExposure = 4.0e-4;

@@ -26,6 +26,12 @@ struct SampledAtmosphere {
   std::vector<double> ozone_absorption_per_m;
   std::vector<double> ground_albedo;
   std::vector<double> solar_irradiance;  // W m^-2 nm^-1
+  // The fog medium (FogMode::kMedium), zero otherwise: extinction and scattering
+  // (albedo x extinction) at density 1, m^-1, and the ambient radiance lighting
+  // it, W m^-2 sr^-1 nm^-1.
+  std::vector<double> fog_extinction_per_m;
+  std::vector<double> fog_scattering_per_m;
+  std::vector<double> fog_ambient_radiance;
 };
 SampledAtmosphere sample_atmosphere(const AtmosphereParams& params,
                                     const std::vector<double>& wavelengths_nm);

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "atmosphere/fog.h"
 #include "atmosphere/profile.h"
 #include "atmosphere/result.h"
 #include "atmosphere/spectrum.h"
@@ -46,6 +47,7 @@ struct AtmosphereParams {
   SpectrumSpec ground_albedo = SpectrumSpec::constant(0.0);  // Lambertian, [0, 1]
   SpectrumSpec solar_irradiance;             // W m^-2 nm^-1 at the top, >= 0; default ASTM G-173
   double sun_angular_radius_rad = 0.004675;  // (0, pi/2)
+  std::optional<FogParams> fog;              // absent: no fog (fog.h)
 
   AtmosphereParams();  // an empty atmosphere (no media) around an Earth-sized planet
 };
@@ -68,5 +70,11 @@ Result<AtmosphereParams> params_from_json(std::string_view text,
                                           std::string_view source = "parameters");
 Result<AtmosphereParams> load_params_file(const std::string& path);
 std::string params_to_json(const AtmosphereParams& params);
+
+// A fog section on its own (the value of the "fog" key of a parameter file, as
+// atmosphere-render --fog-params takes it), parsed strictly and validated. Paths
+// in messages start with "fog.".
+Result<FogParams> fog_from_json(std::string_view text, std::string_view source = "fog");
+Result<FogParams> load_fog_file(const std::string& path);
 
 }  // namespace atmosphere

@@ -72,8 +72,4 @@ class ReferenceIntegrator {
   std::vector<glm::dvec3> xyz_weights_;
 };
 
-// The camera's planet-centred position and the sun's direction for a view.
-glm::dvec3 camera_position(const AtmosphereParams& params, const SkyView& view);
-glm::dvec3 sun_direction(const SkyView& view);
-
 }  // namespace atmosphere

@@ -35,6 +35,9 @@ struct SpectrumSpec {
   double at(double lambda_nm) const;
   // The values at each of `wavelengths_nm`.
   std::vector<double> sample(const std::vector<double>& wavelengths_nm) const;
+  // The largest value over 360-830 nm (exact: a power law is monotonic and a
+  // table piecewise linear, so the extremes are at the ends or the nodes).
+  double max_value() const;
   // Multiplies every value by `factor`.
   SpectrumSpec scaled(double factor) const;
 };

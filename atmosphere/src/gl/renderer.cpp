@@ -475,7 +475,7 @@ Status SkyRenderer::draw(const SkyView& view, const DrawTarget& target,
   gl.Uniform3f(u.up, static_cast<float>(up.x), static_cast<float>(up.y), static_cast<float>(up.z));
   gl.Uniform1f(u.tan_half_fov, static_cast<float>(std::tan(0.5 * c.fov_rad)));
   gl.Uniform1f(u.yaw, static_cast<float>(c.yaw_rad));
-  const glm::dvec3 position = camera_position(m.params, view);
+  const glm::dvec3 position = camera_position(m.params.bottom_radius_m, view);
   const glm::dvec3 sun = sun_direction(view);
   gl.Uniform1f(u.camera_radius, static_cast<float>(position.z));
   gl.Uniform3f(u.sun_direction, static_cast<float>(sun.x), static_cast<float>(sun.y),
