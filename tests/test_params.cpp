@@ -1,6 +1,6 @@
 // AtmosphereParams: defaults, presets (their physical values) and validate(),
 // whose every message must name the field (as its JSON path), the value and the
-// valid range.
+// valid range, the fog section's included.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "atmosphere/fog.h"
 #include "atmosphere/params.h"
 #include "atmosphere/profile.h"
 #include "atmosphere/spectral_data.h"
@@ -54,6 +55,7 @@ TEST(Params, DefaultIsAnEmptyEarthSizedAtmosphereLitByTheAstmSun) {
   EXPECT_EQ(p.solar_irradiance.nm, astm.nm);
   EXPECT_EQ(p.solar_irradiance.values, astm.values);
   EXPECT_EQ(p.sun_angular_radius_rad, 0.004675);
+  EXPECT_FALSE(p.fog.has_value());
   EXPECT_TRUE(validate(p).ok()) << validate(p).message();
 }
 
@@ -426,6 +428,285 @@ TEST(Validate, CollectsEveryProblemOnePerLine) {
   EXPECT_TRUE(HasProblem(p, {"ground_albedo = 2"}));
   EXPECT_TRUE(HasProblem(p, {"sun_angular_radius_rad = 0"}));
   EXPECT_TRUE(HasProblem(p, {"solar_irradiance: nm has 1 entries but value has 0"}));
+}
+
+// --- Validation of the fog section ---------------------------------------------
+
+// One valid fog of each mode, every field away from its default.
+FogParams linear_fog() {
+  FogParams f;
+  f.mode = FogMode::kLinear;
+  f.start_m = 50.0;
+  f.end_m = 2000.0;
+  f.colour = {2500.0, 2600.0, 2800.0};
+  f.distance = FogDistance::kRadial;
+  return f;
+}
+
+FogParams exp_fog(FogMode mode) {
+  FogParams f;
+  f.mode = mode;
+  f.density_per_m = 1e-3;
+  f.colour = {2000.0, 2100.0, 2300.0};
+  return f;
+}
+
+FogParams medium_fog() {
+  FogParams f;
+  f.mode = FogMode::kMedium;
+  f.extinction_per_m = SpectrumSpec::constant(2e-3);
+  f.albedo = SpectrumSpec::constant(0.9);
+  f.g = 0.6;
+  f.density = DensityProfile::exponential(100.0);
+  f.ambient_radiance = SpectrumSpec::power_law(0.02, 550.0, 4.0);
+  f.start_distance_m = 10.0;
+  f.max_opacity = 0.95;
+  return f;
+}
+
+AtmosphereParams with_fog(const FogParams& fog) {
+  AtmosphereParams p = earth_preset();
+  p.fog = fog;
+  return p;
+}
+
+// validate() fails with exactly one problem, `line`.
+::testing::AssertionResult HasOnlyProblem(const FogParams& fog, const std::string& line) {
+  const Status status = validate(with_fog(fog));
+  if (status.ok()) return ::testing::AssertionFailure() << "validate() accepted the fog";
+  if (status.message() != line) {
+    return ::testing::AssertionFailure()
+           << "expected only\n  " << line << "\ngot\n  " << status.message();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(ValidateFog, AValidFogOfEachModePasses) {
+  FogParams homogeneous = medium_fog();
+  homogeneous.density = DensityProfile::constant();
+  for (const FogParams& fog : {linear_fog(), exp_fog(FogMode::kExp), exp_fog(FogMode::kExp2),
+                               medium_fog(), homogeneous, FogParams()}) {
+    const Status status = validate(with_fog(fog));
+    EXPECT_TRUE(status.ok()) << static_cast<int>(fog.mode) << ": " << status.message();
+  }
+}
+
+// The fields of the other modes are ignored, so they are not checked.
+TEST(ValidateFog, OnlyTheFieldsOfTheSelectedModeAreChecked) {
+  FogParams gl = linear_fog();
+  gl.density_per_m = -1.0;
+  gl.extinction_per_m = SpectrumSpec::constant(kNaN);
+  gl.albedo = SpectrumSpec::constant(2.0);
+  gl.g = 1.0;
+  gl.density = DensityProfile::tent(0.0, 1.0);
+  gl.ambient_radiance = SpectrumSpec::table({}, {});
+  gl.start_distance_m = -1.0;
+  gl.max_opacity = 2.0;
+  EXPECT_TRUE(validate(with_fog(gl)).ok()) << validate(with_fog(gl)).message();
+  gl.mode = FogMode::kExp2;
+  gl.density_per_m = 1e-3;
+  gl.start_m = gl.end_m = kNaN;
+  EXPECT_TRUE(validate(with_fog(gl)).ok()) << validate(with_fog(gl)).message();
+
+  FogParams medium = medium_fog();
+  medium.start_m = medium.end_m = 5.0;
+  medium.density_per_m = kNaN;
+  medium.colour = {-1.0, kInf, kNaN};
+  medium.distance = static_cast<FogDistance>(9);
+  EXPECT_TRUE(validate(with_fog(medium)).ok()) << validate(with_fog(medium)).message();
+}
+
+TEST(ValidateFog, Mode) {
+  FogParams f = exp_fog(FogMode::kExp);
+  f.mode = static_cast<FogMode>(7);
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.mode = 7: unknown fog mode; valid: linear, exp, exp2, medium"));
+}
+
+TEST(ValidateFog, LinearEnds) {
+  FogParams f = linear_fog();
+  f.start_m = kNaN;
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.start_m = nan: not a finite number; valid range: any finite number, m"));
+  f = linear_fog();
+  f.end_m = -kInf;
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.end_m = -inf: not a finite number; valid range: any finite number, m"));
+  f = linear_fog();
+  f.end_m = f.start_m;
+  EXPECT_TRUE(HasOnlyProblem(
+      f,
+      "fog.end_m = 50: equal to fog.start_m (a division by zero in the GL formula f = (end - c) / "
+      "(end - start)); valid range: any finite number other than fog.start_m = 50, m"));
+  // Fog that thins with distance (end < start) and negative distances are what GL
+  // allows.
+  f.start_m = 100.0;
+  f.end_m = -10.0;
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, ExpDensity) {
+  for (FogMode mode : {FogMode::kExp, FogMode::kExp2}) {
+    FogParams f = exp_fog(mode);
+    f.density_per_m = -1e-3;
+    EXPECT_TRUE(
+        HasOnlyProblem(f, "fog.density_per_m = -0.001: out of range; valid range: [0, inf) m^-1"));
+    f.density_per_m = kInf;
+    EXPECT_TRUE(HasOnlyProblem(
+        f, "fog.density_per_m = inf: not a finite number; valid range: [0, inf) m^-1"));
+    f.density_per_m = 0.0;  // no fog: f = 1
+    EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+  }
+}
+
+TEST(ValidateFog, Colour) {
+  for (const FogParams& fog : {linear_fog(), exp_fog(FogMode::kExp), exp_fog(FogMode::kExp2)}) {
+    FogParams f = fog;
+    f.colour.g = -0.5;
+    EXPECT_TRUE(HasOnlyProblem(
+        f, "fog.colour[1] = -0.5: out of range; valid range: [0, inf) cd m^-2 (linear sRGB)"));
+    f = fog;
+    f.colour.b = kNaN;
+    EXPECT_TRUE(HasOnlyProblem(
+        f,
+        "fog.colour[2] = nan: not a finite number; valid range: [0, inf) cd m^-2 (linear sRGB)"));
+    f = fog;
+    f.colour = glm::dvec3(0.0);  // black fog
+    EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+  }
+}
+
+TEST(ValidateFog, Distance) {
+  FogParams f = linear_fog();
+  f.distance = static_cast<FogDistance>(4);
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.distance = 4: unknown fog distance; valid: radial, eye-plane"));
+  f.distance = FogDistance::kEyePlane;
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, MediumExtinction) {
+  FogParams f = medium_fog();
+  f.extinction_per_m = SpectrumSpec::constant(-2e-3);
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.extinction_per_m = -0.002: out of range; valid range: [0, inf) m^-1"));
+  f.extinction_per_m = SpectrumSpec::table({400.0, 700.0}, {1e-3, kNaN});
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.extinction_per_m.value[1] = nan: not a finite number; valid range: [0, inf) m^-1"));
+  f.extinction_per_m = SpectrumSpec::constant(0.0);  // a fog that is not there
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, MediumAlbedo) {
+  FogParams f = medium_fog();
+  f.albedo = SpectrumSpec::constant(1.25);
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.albedo = 1.25: out of range; valid range: [0, 1]"));
+  f.albedo = SpectrumSpec::constant(-0.5);
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.albedo = -0.5: out of range; valid range: [0, 1]"));
+  // 0.75 (lambda / 720 nm)^-1 is 1.5 at 360 nm.
+  f.albedo = SpectrumSpec::power_law(0.75, 720.0, 1.0);
+  EXPECT_TRUE(HasOnlyProblem(f,
+                             "fog.albedo = 1.5 at 360 nm (power law): out of range; valid range: "
+                             "[0, 1] at every wavelength in 360-830 nm"));
+  for (double albedo : {0.0, 1.0}) {
+    f.albedo = SpectrumSpec::constant(albedo);
+    EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+  }
+}
+
+TEST(ValidateFog, MediumPhase) {
+  FogParams f = medium_fog();
+  f.g = 1.0;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = 1: out of range; valid range: (-1, 1)"));
+  f.g = -1.0;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = -1: out of range; valid range: (-1, 1)"));
+  f.g = kNaN;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = nan: not a finite number; valid range: (-1, 1)"));
+  f.g = -0.999;
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, MediumDensity) {
+  FogParams f = medium_fog();
+  f.density = DensityProfile::tent(100.0, 50.0);
+  EXPECT_TRUE(HasOnlyProblem(f,
+                             "fog.density.type = tent: tent profiles are not supported for fog; "
+                             "valid: constant, exponential"));
+  f.density = DensityProfile::exponential(0.0);
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.density.scale_height_m = 0: out of range; valid range: (0, inf) m"));
+  f.density = DensityProfile::exponential(kNaN);
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.density.scale_height_m = nan: not a finite number; valid range: (0, inf) m"));
+  f.density.type = static_cast<DensityProfile::Type>(9);
+  EXPECT_TRUE(HasOnlyProblem(f,
+                             "fog.density.type = 9: unknown profile type; valid: constant, "
+                             "exponential"));
+  f.density = DensityProfile::constant();
+  f.density.scale_height_m = -1.0;  // not used by a constant profile
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, MediumAmbientRadiance) {
+  FogParams f = medium_fog();
+  f.ambient_radiance = SpectrumSpec::constant(-0.01);
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.ambient_radiance = -0.01: out of range; valid range: [0, inf) W m^-2 sr^-1 nm^-1"));
+  f.ambient_radiance = SpectrumSpec::power_law(0.02, 0.0, 4.0);
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.ambient_radiance.at_nm = 0: out of range; valid range: (0, inf) nm"));
+  f.ambient_radiance = SpectrumSpec::constant(0.0);
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, MediumStartDistance) {
+  FogParams f = medium_fog();
+  f.start_distance_m = -1.0;
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.start_distance_m = -1: out of range; valid range: [0, inf) m"));
+  f.start_distance_m = kInf;
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.start_distance_m = inf: not a finite number; valid range: [0, inf) m"));
+  f.start_distance_m = 0.0;
+  EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+}
+
+TEST(ValidateFog, MediumMaxOpacity) {
+  FogParams f = medium_fog();
+  f.max_opacity = 1.5;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.max_opacity = 1.5: out of range; valid range: [0, 1]"));
+  f.max_opacity = -0.25;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.max_opacity = -0.25: out of range; valid range: [0, 1]"));
+  f.max_opacity = kNaN;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.max_opacity = nan: not a finite number; valid range: [0, 1]"));
+  for (double opacity : {0.0, 1.0}) {
+    f.max_opacity = opacity;
+    EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
+  }
+}
+
+TEST(ValidateFog, CollectsEveryProblemOnePerLineWithTheAtmospheres) {
+  AtmosphereParams p = with_fog(medium_fog());
+  p.mie->g = 2.0;                                          // 1
+  p.fog->extinction_per_m = SpectrumSpec::constant(-1.0);  // 2
+  p.fog->albedo = SpectrumSpec::constant(2.0);             // 3
+  p.fog->g = 1.0;                                          // 4
+  p.fog->density = DensityProfile::tent(0.0, 1.0);         // 5
+  p.fog->start_distance_m = -1.0;                          // 6
+  p.fog->max_opacity = 2.0;                                // 7
+  const Status status = validate(p);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(lines_of(status.message()),
+            (std::vector<std::string>{
+                "mie.phase.g = 2: out of range; valid range: (-1, 1)",
+                "fog.extinction_per_m = -1: out of range; valid range: [0, inf) m^-1",
+                "fog.albedo = 2: out of range; valid range: [0, 1]",
+                "fog.phase.g = 1: out of range; valid range: (-1, 1)",
+                "fog.density.type = tent: tent profiles are not supported for fog; valid: "
+                "constant, exponential",
+                "fog.start_distance_m = -1: out of range; valid range: [0, inf) m",
+                "fog.max_opacity = 2: out of range; valid range: [0, 1]",
+            }));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "atmosphere/spectral_data.h"
 #include "atmosphere/units.h"
+#include "params_internal.h"
 
 namespace atmosphere {
 
@@ -131,6 +132,10 @@ Range non_negative(const std::string& unit) { return {0.0, true, kInf, false, "[
 Range any_finite(const std::string& unit) {
   return {-kInf, false, kInf, false, "any finite number, " + unit};
 }
+Range unit_interval() { return {0.0, true, 1.0, true, "[0, 1]"}; }
+// A Henyey-Greenstein (or Cornette-Shanks) asymmetry parameter: |g| = 1 is a
+// delta function, which no quadrature can integrate.
+Range asymmetry() { return {-1.0, false, 1.0, false, "(-1, 1)"}; }
 
 class Problems {
  public:
@@ -238,7 +243,10 @@ bool check_spectrum(Problems& problems, const std::string& path, const SpectrumS
   return false;
 }
 
-void check_profile(Problems& problems, const std::string& path, const DensityProfile& profile) {
+// `valid_types` lists the types the medium allows, for the message about an
+// unknown one.
+void check_profile(Problems& problems, const std::string& path, const DensityProfile& profile,
+                   const std::string& valid_types = detail::name_list(detail::kProfileTypeNames)) {
   switch (profile.type) {
     case DensityProfile::Type::kExponential:
       problems.number_in(path + ".scale_height_m", profile.scale_height_m, positive("m"));
@@ -251,7 +259,7 @@ void check_profile(Problems& problems, const std::string& path, const DensityPro
       return;
   }
   problems.add(path + ".type = " + std::to_string(static_cast<int>(profile.type)) +
-               ": unknown profile type; valid: exponential, tent, constant");
+               ": unknown profile type; valid: " + valid_types);
 }
 
 // The wavelengths at which two valid spectra are compared: a 1 nm grid over
@@ -272,7 +280,71 @@ std::vector<double> comparison_wavelengths(const SpectrumSpec& a, const Spectrum
   return {nm.begin(), nm.end()};
 }
 
+// The fog section (fog.h). Only the fields of the selected mode are checked: the
+// others keep their defaults and nothing reads them.
+void check_fog(Problems& problems, const FogParams& fog) {
+  using detail::name_of;
+  if (name_of(detail::kFogModeNames, fog.mode).empty()) {
+    problems.add("fog.mode = " + std::to_string(static_cast<int>(fog.mode)) +
+                 ": unknown fog mode; valid: " + detail::name_list(detail::kFogModeNames));
+    return;
+  }
+
+  if (fog.mode == FogMode::kMedium) {
+    check_spectrum(problems, "fog.extinction_per_m", fog.extinction_per_m, non_negative("m^-1"));
+    check_spectrum(problems, "fog.albedo", fog.albedo, unit_interval());
+    problems.number_in("fog.phase.g", fog.g, asymmetry());
+    // fog.h defines a fog medium's density as homogeneous or exponential height
+    // fog only; every fog path integrates just those two.
+    const std::string fog_types =
+        std::string(name_of(detail::kProfileTypeNames, DensityProfile::Type::kConstant)) + ", " +
+        std::string(name_of(detail::kProfileTypeNames, DensityProfile::Type::kExponential));
+    if (fog.density.type == DensityProfile::Type::kTent) {
+      problems.add("fog.density.type = " +
+                   std::string(name_of(detail::kProfileTypeNames, DensityProfile::Type::kTent)) +
+                   ": tent profiles are not supported for fog; valid: " + fog_types);
+    } else {
+      check_profile(problems, "fog.density", fog.density, fog_types);
+    }
+    check_spectrum(problems, "fog.ambient_radiance", fog.ambient_radiance,
+                   non_negative("W m^-2 sr^-1 nm^-1"));
+    problems.number_in("fog.start_distance_m", fog.start_distance_m, non_negative("m"));
+    problems.number_in("fog.max_opacity", fog.max_opacity, unit_interval());
+    return;
+  }
+
+  // The GL modes.
+  if (fog.mode == FogMode::kLinear) {
+    const bool start_ok = problems.number_in("fog.start_m", fog.start_m, any_finite("m"));
+    const bool end_ok = problems.number_in("fog.end_m", fog.end_m, any_finite("m"));
+    // end < start is allowed (GL allows it: fog that thins with distance); equal
+    // ends leave f = (end - c) / (end - start) undefined.
+    if (start_ok && end_ok && fog.end_m == fog.start_m) {
+      problems.add("fog.end_m = " + number(fog.end_m) +
+                   ": equal to fog.start_m (a division by zero in the GL formula f = (end - c) / "
+                   "(end - start)); valid range: any finite number other than fog.start_m = " +
+                   number(fog.start_m) + ", m");
+    }
+  } else {
+    problems.number_in("fog.density_per_m", fog.density_per_m, non_negative("m^-1"));
+  }
+  for (glm::length_t i = 0; i < 3; ++i) {
+    problems.number_in("fog.colour[" + std::to_string(i) + "]", fog.colour[i],
+                       non_negative("cd m^-2 (linear sRGB)"));
+  }
+  if (name_of(detail::kFogDistanceNames, fog.distance).empty()) {
+    problems.add("fog.distance = " + std::to_string(static_cast<int>(fog.distance)) +
+                 ": unknown fog distance; valid: " + detail::name_list(detail::kFogDistanceNames));
+  }
+}
+
 }  // namespace
+
+Status detail::validate_fog(const FogParams& fog) {
+  Problems problems;
+  check_fog(problems, fog);
+  return problems.status();
+}
 
 AtmosphereParams earth_preset() {
   AtmosphereParams p = earth_without_media();
@@ -347,12 +419,12 @@ Status validate(const AtmosphereParams& params) {
       }
     }
     check_profile(problems, "mie.density", m.density);
-    if (m.phase_model != MiePhaseModel::kHenyeyGreenstein &&
-        m.phase_model != MiePhaseModel::kCornetteShanks) {
-      problems.add("mie.phase.model = " + std::to_string(static_cast<int>(m.phase_model)) +
-                   ": unknown phase model; valid: henyey-greenstein, cornette-shanks");
+    if (detail::name_of(detail::kMiePhaseModelNames, m.phase_model).empty()) {
+      problems.add(
+          "mie.phase.model = " + std::to_string(static_cast<int>(m.phase_model)) +
+          ": unknown phase model; valid: " + detail::name_list(detail::kMiePhaseModelNames));
     }
-    problems.number_in("mie.phase.g", m.g, {-1.0, false, 1.0, false, "(-1, 1)"});
+    problems.number_in("mie.phase.g", m.g, asymmetry());
   }
 
   if (params.ozone) {
@@ -361,11 +433,12 @@ Status validate(const AtmosphereParams& params) {
     check_profile(problems, "ozone.density", params.ozone->density);
   }
 
-  check_spectrum(problems, "ground_albedo", params.ground_albedo, {0.0, true, 1.0, true, "[0, 1]"});
+  check_spectrum(problems, "ground_albedo", params.ground_albedo, unit_interval());
   check_spectrum(problems, "solar_irradiance", params.solar_irradiance,
                  non_negative("W m^-2 nm^-1"));
   problems.number_in("sun_angular_radius_rad", params.sun_angular_radius_rad,
                      {0.0, false, kPi / 2.0, false, "(0, pi/2) rad"});
+  if (params.fog) check_fog(problems, *params.fog);
 
   return problems.status();
 }
