@@ -1,12 +1,17 @@
-// The JSON parameter format: the three SPEC and PROFILE forms, defaults, every
-// class of error (unknown key, wrong type, malformed text with line and column,
-// missing required key, duplicate key, invalid value), the round trip, and the
-// preset files and documentation example that must equal the presets.
+// The JSON parameter format: the three SPEC and PROFILE forms, the fog section
+// (its three forms, also as a document of its own: fog_from_json,
+// load_fog_file), defaults, every class of error (unknown key, wrong type,
+// malformed text with line and column, missing required key, duplicate key,
+// invalid value), the round trip, and the preset files and documentation example
+// that must equal the presets.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +25,7 @@ namespace {
 
 const std::string kSourceDir = ATMOSPHERE_SOURCE_DIR;
 
+using testing::has_line;
 using testing::has_line_with_all;
 using testing::lines_of;
 
@@ -80,6 +86,29 @@ std::string DiffProfile(const std::string& path, const DensityProfile& a, const 
   return path;
 }
 
+// The fields of the fog's mode (the others are not written).
+std::string DiffFog(const FogParams& a, const FogParams& b) {
+  if (a.mode != b.mode) return "fog.mode";
+  if (a.mode == FogMode::kMedium) {
+    std::string d = DiffSpectrum("fog.extinction_per_m", a.extinction_per_m, b.extinction_per_m);
+    if (d.empty()) d = DiffSpectrum("fog.albedo", a.albedo, b.albedo);
+    if (d.empty() && a.g != b.g) d = "fog.phase.g";
+    if (d.empty()) d = DiffProfile("fog.density", a.density, b.density);
+    if (d.empty()) d = DiffSpectrum("fog.ambient_radiance", a.ambient_radiance, b.ambient_radiance);
+    if (d.empty() && a.start_distance_m != b.start_distance_m) d = "fog.start_distance_m";
+    if (d.empty() && a.max_opacity != b.max_opacity) d = "fog.max_opacity";
+    return d;
+  }
+  if (a.mode == FogMode::kLinear) {
+    if (a.start_m != b.start_m) return "fog.start_m";
+    if (a.end_m != b.end_m) return "fog.end_m";
+  } else if (a.density_per_m != b.density_per_m) {
+    return "fog.density_per_m";
+  }
+  if (a.colour != b.colour) return "fog.colour";
+  return a.distance == b.distance ? "" : "fog.distance";
+}
+
 // The path of the first field in which `a` and `b` differ, or "".
 std::string Diff(const AtmosphereParams& a, const AtmosphereParams& b) {
   std::string d;
@@ -114,6 +143,11 @@ std::string Diff(const AtmosphereParams& a, const AtmosphereParams& b) {
   first(DiffSpectrum("ground_albedo", a.ground_albedo, b.ground_albedo));
   first(DiffSpectrum("solar_irradiance", a.solar_irradiance, b.solar_irradiance));
   if (a.sun_angular_radius_rad != b.sun_angular_radius_rad) first("sun_angular_radius_rad");
+  if (a.fog.has_value() != b.fog.has_value()) {
+    first("fog");
+  } else if (a.fog) {
+    first(DiffFog(*a.fog, *b.fog));
+  }
   return d;
 }
 
@@ -130,6 +164,7 @@ TEST(ParamsJson, MinimalDocumentTakesTheDefaults) {
   EXPECT_EQ(p.ground_albedo.value, 0.0);
   EXPECT_EQ(p.solar_irradiance.values, astm_g173_solar_irradiance().values);
   EXPECT_EQ(p.sun_angular_radius_rad, 0.004675);
+  EXPECT_FALSE(p.fog.has_value());
 }
 
 TEST(ParamsJson, SpecNumber) {
@@ -320,6 +355,379 @@ TEST(ParamsJsonErrors, EveryProblemIsReportedOnItsOwnLine) {
   for (const auto& line : lines) EXPECT_EQ(line.rfind("f.json: ", 0), 0u) << line;
 }
 
+// --- The fog section -------------------------------------------------------------
+
+// A fog of each mode and of each SPEC and PROFILE form it allows, with values
+// that have no short decimal form.
+std::vector<std::pair<std::string, FogParams>> EveryFog() {
+  std::vector<std::pair<std::string, FogParams>> fogs;
+  FogParams linear;
+  linear.mode = FogMode::kLinear;
+  linear.start_m = 1.0 / 3.0;
+  linear.end_m = -1234.5678901234567;
+  linear.colour = {0.1, 2.0 / 3.0, 3e5};
+  linear.distance = FogDistance::kRadial;
+  fogs.emplace_back("linear", linear);
+  for (FogMode mode : {FogMode::kExp, FogMode::kExp2}) {
+    FogParams exp;
+    exp.mode = mode;
+    exp.density_per_m = 1.0 / 7.0 * 1e-3;
+    exp.colour = {1.0 / 3.0, 0.0, 1e-300};
+    exp.distance = FogDistance::kEyePlane;
+    fogs.emplace_back(mode == FogMode::kExp ? "exp" : "exp2", exp);
+  }
+  FogParams height;
+  height.mode = FogMode::kMedium;
+  height.extinction_per_m = SpectrumSpec::power_law(2e-3 / 3.0, 550.0, 1.0 / 3.0);
+  height.albedo = SpectrumSpec::table({400.0, 550.5, 700.0}, {0.9, 1.0 / 7.0, 1.0});
+  height.g = 0.6123456789012345;
+  height.density = DensityProfile::exponential(100.0 / 3.0);
+  height.ambient_radiance = SpectrumSpec::power_law(0.02, 550.0, 4.0);
+  fogs.emplace_back("height", height);
+  FogParams homogeneous;
+  homogeneous.mode = FogMode::kMedium;
+  homogeneous.extinction_per_m = SpectrumSpec::constant(3.912e-3);
+  homogeneous.albedo = SpectrumSpec::constant(0.0);
+  homogeneous.g = -0.25;
+  homogeneous.density = DensityProfile::constant();
+  homogeneous.ambient_radiance = SpectrumSpec::table({500.0}, {1.0 / 3.0});
+  homogeneous.start_distance_m = 0.1;
+  homogeneous.max_opacity = 1.0 - 1.0 / 3.0;
+  fogs.emplace_back("homogeneous", homogeneous);
+  fogs.emplace_back("default", FogParams());
+  return fogs;
+}
+
+// A document with the required keys and this fog section.
+std::string FogDoc(const std::string& fog) { return Doc("\"fog\": " + fog); }
+
+// A fog of a valid document.
+FogParams ParseFog(const std::string& fog) {
+  const AtmosphereParams p = Parse(FogDoc(fog));
+  EXPECT_TRUE(p.fog.has_value()) << fog;
+  return p.fog.value_or(FogParams());
+}
+
+// Parsing fails and one line of the message is exactly "test.json: " + `line`.
+::testing::AssertionResult FogFailsWith(const std::string& fog, const std::string& line) {
+  const Result<AtmosphereParams> r = params_from_json(FogDoc(fog), "test.json");
+  if (r.ok()) return ::testing::AssertionFailure() << "parsed:\n" << fog;
+  return has_line(r.message(), "test.json: " + line);
+}
+
+TEST(FogJson, LinearForm) {
+  const FogParams f = ParseFog(R"({"mode": "linear", "start_m": 50, "end_m": 2000,
+                                   "colour": [2500, 2600, 2800], "distance": "radial"})");
+  EXPECT_EQ(f.mode, FogMode::kLinear);
+  EXPECT_EQ(f.start_m, 50.0);
+  EXPECT_EQ(f.end_m, 2000.0);
+  EXPECT_EQ(f.colour, glm::dvec3(2500.0, 2600.0, 2800.0));
+  EXPECT_EQ(f.distance, FogDistance::kRadial);
+}
+
+TEST(FogJson, ExpAndExp2Forms) {
+  const FogParams e = ParseFog(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 2, 3],
+                                   "distance": "eye-plane"})");
+  EXPECT_EQ(e.mode, FogMode::kExp);
+  EXPECT_EQ(e.density_per_m, 0.001);
+  EXPECT_EQ(e.colour, glm::dvec3(1.0, 2.0, 3.0));
+  EXPECT_EQ(e.distance, FogDistance::kEyePlane);
+  const FogParams e2 = ParseFog(R"({"mode": "exp2", "density_per_m": 2e-4, "colour": [0, 0, 0],
+                                    "distance": "radial"})");
+  EXPECT_EQ(e2.mode, FogMode::kExp2);
+  EXPECT_EQ(e2.density_per_m, 2e-4);
+  EXPECT_EQ(e2.colour, glm::dvec3(0.0));
+  EXPECT_EQ(e2.distance, FogDistance::kRadial);
+}
+
+TEST(FogJson, MediumForm) {
+  const FogParams f = ParseFog(R"({"mode": "medium",
+      "extinction_per_m": {"at_nm": 550, "value": 0.002, "angstrom_exponent": 0.5},
+      "albedo": {"nm": [400, 700], "value": [0.8, 0.9]},
+      "phase": {"model": "henyey-greenstein", "g": 0.6},
+      "density": {"type": "exponential", "scale_height_m": 100},
+      "ambient_radiance": 0.02, "start_distance_m": 15, "max_opacity": 0.95})");
+  EXPECT_EQ(f.mode, FogMode::kMedium);
+  EXPECT_EQ(f.extinction_per_m.kind, SpectrumSpec::Kind::kPowerLaw);
+  EXPECT_EQ(f.extinction_per_m.value, 0.002);
+  EXPECT_EQ(f.extinction_per_m.exponent, 0.5);
+  EXPECT_EQ(f.albedo.kind, SpectrumSpec::Kind::kTable);
+  EXPECT_EQ(f.albedo.values, (std::vector<double>{0.8, 0.9}));
+  EXPECT_EQ(f.g, 0.6);
+  EXPECT_EQ(f.density.type, DensityProfile::Type::kExponential);
+  EXPECT_EQ(f.density.scale_height_m, 100.0);
+  EXPECT_EQ(f.ambient_radiance.kind, SpectrumSpec::Kind::kConstant);
+  EXPECT_EQ(f.ambient_radiance.value, 0.02);
+  EXPECT_EQ(f.start_distance_m, 15.0);
+  EXPECT_EQ(f.max_opacity, 0.95);
+  const FogParams constant =
+      ParseFog(R"({"mode": "medium", "extinction_per_m": 0.004, "density": {"type": "constant"}})");
+  EXPECT_EQ(constant.density.type, DensityProfile::Type::kConstant);
+}
+
+TEST(FogJson, Defaults) {
+  // GL modes: the eye-plane depth, as in GL.
+  EXPECT_EQ(ParseFog(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 1, 1]})").distance,
+            FogDistance::kEyePlane);
+  EXPECT_EQ(
+      ParseFog(R"({"mode": "linear", "start_m": 0, "end_m": 1, "colour": [1, 1, 1]})").distance,
+      FogDistance::kEyePlane);
+  // Medium: albedo 1, Henyey-Greenstein g = 0, no ambient light, fog from the
+  // camera on, all of it.
+  const FogParams f =
+      ParseFog(R"({"mode": "medium", "extinction_per_m": 0.002, "density": {"type": "constant"}})");
+  EXPECT_EQ(f.albedo.kind, SpectrumSpec::Kind::kConstant);
+  EXPECT_EQ(f.albedo.value, 1.0);
+  EXPECT_EQ(f.g, 0.0);
+  EXPECT_EQ(f.ambient_radiance.kind, SpectrumSpec::Kind::kConstant);
+  EXPECT_EQ(f.ambient_radiance.value, 0.0);
+  EXPECT_EQ(f.start_distance_m, 0.0);
+  EXPECT_EQ(f.max_opacity, 1.0);
+  // The phase model may be left out.
+  EXPECT_EQ(ParseFog(R"({"mode": "medium", "extinction_per_m": 0.002,
+                         "density": {"type": "constant"}, "phase": {"g": -0.3}})")
+                .g,
+            -0.3);
+}
+
+TEST(FogJsonErrors, UnknownKeyNamesTheModesValidKeys) {
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "linear", "start_m": 0, "end": 100, "colour": [1, 1, 1]})",
+      "fog.end: unknown key \"end\" (did you mean \"end_m\"?); valid keys in fog (mode "
+      "\"linear\"): \"mode\", \"start_m\", \"end_m\", \"colour\", \"distance\""));
+  // A key of another mode.
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "linear", "start_m": 0, "end_m": 100, "colour": [1, 1, 1], "density_per_m": 1})",
+      "fog.density_per_m: unknown key \"density_per_m\"; valid keys in fog (mode \"linear\"): "
+      "\"mode\", \"start_m\", \"end_m\", \"colour\", \"distance\""));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "exp", "density_per_m": 0.001, "color": [1, 1, 1]})",
+      "fog.color: unknown key \"color\" (did you mean \"colour\"?); valid keys in fog (mode "
+      "\"exp\"): \"mode\", \"density_per_m\", \"colour\", \"distance\""));
+  EXPECT_TRUE(
+      FogFailsWith(R"({"mode": "exp2", "density_per_m": 0.001, "colour": [1, 1, 1], "end_m": 5})",
+                   "fog.end_m: unknown key \"end_m\"; valid keys in fog (mode \"exp2\"): \"mode\", "
+                   "\"density_per_m\", \"colour\", \"distance\""));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "medium", "extinction_per_m": 0.002, "density": {"type": "constant"},
+          "max_opacty": 0.5})",
+      "fog.max_opacty: unknown key \"max_opacty\" (did you mean \"max_opacity\"?); valid keys in "
+      "fog (mode \"medium\"): \"mode\", \"extinction_per_m\", \"albedo\", \"phase\", \"density\", "
+      "\"ambient_radiance\", \"start_distance_m\", \"max_opacity\""));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "medium", "extinction_per_m": 0.002, "density": {"type": "constant"},
+          "colour": [1, 1, 1]})",
+      "fog.colour: unknown key \"colour\"; valid keys in fog (mode \"medium\"): \"mode\", "
+      "\"extinction_per_m\", \"albedo\", \"phase\", \"density\", \"ambient_radiance\", "
+      "\"start_distance_m\", \"max_opacity\""));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "medium", "extinction_per_m": 0.002, "density": {"type": "constant"},
+          "phase": {"g": 0.5, "modle": "henyey-greenstein"}})",
+      "fog.phase.modle: unknown key \"modle\" (did you mean \"model\"?); valid keys in fog.phase "
+      "(the fog phase function): \"model\", \"g\""));
+  // Without a mode, every fog key is valid.
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mdoe": "exp"})",
+      "fog.mdoe: unknown key \"mdoe\" (did you mean \"mode\"?); valid keys in fog (a fog): "
+      "\"mode\", \"start_m\", \"end_m\", \"colour\", \"distance\", \"density_per_m\", "
+      "\"extinction_per_m\", \"albedo\", \"phase\", \"density\", \"ambient_radiance\", "
+      "\"start_distance_m\", \"max_opacity\""));
+}
+
+TEST(FogJsonErrors, WrongTypes) {
+  EXPECT_TRUE(FogFailsWith("[]", "fog: expected an object, found an array ([])"));
+  EXPECT_TRUE(FogFailsWith("null", "fog: expected an object, found null"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": 2})", "fog.mode: expected a string, found a number (2)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "linear", "start_m": "0", "end_m": 1, "colour": [1, 1, 1]})",
+                           "fog.start_m: expected a number, found a string (\"0\")"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": "white"})",
+                           "fog.colour: expected an array of 3 numbers [r, g, b], found a string "
+                           "(\"white\")"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, "1", 1]})",
+                           "fog.colour[1]: expected a number, found a string (\"1\")"));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 1, 1], "distance": true})",
+      "fog.distance: expected a string, found a boolean (true)"));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "medium", "extinction_per_m": [0.002], "density": {"type": "constant"}})",
+      "fog.extinction_per_m: expected a spectrum: a number, {\"at_nm\", \"value\", "
+      "\"angstrom_exponent\"} or {\"nm\", \"value\"}; found an array ([0.002])"));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "medium", "extinction_per_m": 0.002, "density": {"type": "constant"},
+          "phase": 0.5})",
+      "fog.phase: expected an object, found a number (0.5)"));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "medium", "extinction_per_m": 0.002, "density": {"type": "constant"},
+          "max_opacity": "1"})",
+      "fog.max_opacity: expected a number, found a string (\"1\")"));
+}
+
+TEST(FogJsonErrors, MissingModeOrRequiredKeys) {
+  EXPECT_TRUE(FogFailsWith(R"({"density_per_m": 0.001, "colour": [1, 1, 1]})",
+                           "fog.mode: missing required key (a fog needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "linear", "end_m": 1, "colour": [1, 1, 1]})",
+                           "fog.start_m: missing required key (mode \"linear\" needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "linear", "start_m": 0, "colour": [1, 1, 1]})",
+                           "fog.end_m: missing required key (mode \"linear\" needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp2", "colour": [1, 1, 1]})",
+                           "fog.density_per_m: missing required key (mode \"exp2\" needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001})",
+                           "fog.colour: missing required key (mode \"exp\" needs it)"));
+  EXPECT_TRUE(
+      FogFailsWith(R"({"mode": "medium", "density": {"type": "constant"}})",
+                   "fog.extinction_per_m: missing required key (mode \"medium\" needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002})",
+                           "fog.density: missing required key (mode \"medium\" needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
+                               "density": {"type": "constant"}, "phase": {}})",
+                           "fog.phase.g: missing required key (the fog phase function needs it)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
+                               "density": {"type": "exponential"}})",
+                           "fog.density.scale_height_m: missing required key (an exponential "
+                           "profile needs it)"));
+}
+
+TEST(FogJsonErrors, UnknownNames) {
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exponential", "density_per_m": 0.001})",
+                           "fog.mode: unknown fog mode \"exponential\"; valid modes: \"linear\", "
+                           "\"exp\", \"exp2\", \"medium\""));
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 1, 1], "distance": "eye_plane"})",
+      "fog.distance: unknown fog distance \"eye_plane\"; valid distances: \"radial\", "
+      "\"eye-plane\""));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
+                               "density": {"type": "constant"},
+                               "phase": {"model": "cornette-shanks", "g": 0.5}})",
+                           "fog.phase.model: unsupported phase model \"cornette-shanks\" for fog; "
+                           "valid models: \"henyey-greenstein\""));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
+                               "density": {"type": "ramp"}})",
+                           "fog.density.type: unknown profile type \"ramp\"; valid types: "
+                           "\"exponential\", \"tent\", \"constant\""));
+}
+
+TEST(FogJsonErrors, ColourOfTheWrongLength) {
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 1]})",
+                           "fog.colour: expected an array of 3 numbers [r, g, b], found an array "
+                           "of 2 ([1,1])"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 1, 1, 1]})",
+                           "fog.colour: expected an array of 3 numbers [r, g, b], found an array "
+                           "of 4 ([1,1,1,1])"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": []})",
+                           "fog.colour: expected an array of 3 numbers [r, g, b], found an array "
+                           "of 0 ([])"));
+}
+
+TEST(FogJsonErrors, TentProfile) {
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
+          "density": {"type": "tent", "center_m": 100, "half_width_m": 50}})",
+                           "fog.density.type = tent: tent profiles are not supported for fog; "
+                           "valid: constant, exponential"));
+}
+
+TEST(FogJsonErrors, ValuesAreValidatedAfterParsing) {
+  EXPECT_TRUE(FogFailsWith(
+      R"({"mode": "linear", "start_m": 100, "end_m": 100, "colour": [1, 1, 1]})",
+      "fog.end_m = 100: equal to fog.start_m (a division by zero in the GL formula f = (end - c) "
+      "/ (end - start)); valid range: any finite number other than fog.start_m = 100, m"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, -1, 1]})",
+                           "fog.colour[1] = -1: out of range; valid range: [0, inf) cd m^-2 "
+                           "(linear sRGB)"));
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
+                               "density": {"type": "constant"}, "phase": {"g": 1}})",
+                           "fog.phase.g = 1: out of range; valid range: (-1, 1)"));
+}
+
+TEST(FogJsonErrors, DuplicateKey) {
+  EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "mode": "exp2", "density_per_m": 0.001,
+                               "colour": [1, 1, 1]})",
+                           "fog.mode: duplicate key (each key may appear once per object)"));
+}
+
+// Every problem of a fog section on its own line, with the atmosphere's.
+TEST(FogJsonErrors, EveryProblemIsReportedOnItsOwnLine) {
+  const Result<AtmosphereParams> r = params_from_json(
+      R"({"bottom_radius_m": 6360000, "top_radius_m": 6420000, "ground_albedo": "x",
+          "fog": {"mode": "linear", "start": 0, "end_m": "1", "colour": [1, 1]}})",
+      "f.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(lines_of(r.message()),
+            (std::vector<std::string>{
+                "f.json: ground_albedo: expected a spectrum: a number, {\"at_nm\", \"value\", "
+                "\"angstrom_exponent\"} or {\"nm\", \"value\"}; found a string (\"x\")",
+                "f.json: fog.start: unknown key \"start\" (did you mean \"start_m\"?); valid keys "
+                "in fog (mode \"linear\"): \"mode\", \"start_m\", \"end_m\", \"colour\", "
+                "\"distance\"",
+                "f.json: fog.start_m: missing required key (mode \"linear\" needs it)",
+                "f.json: fog.end_m: expected a number, found a string (\"1\")",
+                "f.json: fog.colour: expected an array of 3 numbers [r, g, b], found an array of "
+                "2 ([1,1])",
+            }));
+}
+
+// --- fog_from_json and load_fog_file ---------------------------------------------
+
+TEST(FogFromJson, ReadsOneFogObject) {
+  const Result<FogParams> f = fog_from_json(
+      R"({"mode": "exp2", "density_per_m": 0.0008, "colour": [3000, 3000, 3000]})", "f.json");
+  ASSERT_TRUE(f.ok()) << f.message();
+  EXPECT_EQ(f->mode, FogMode::kExp2);
+  EXPECT_EQ(f->density_per_m, 0.0008);
+  EXPECT_EQ(f->colour, glm::dvec3(3000.0));
+  EXPECT_EQ(f->distance, FogDistance::kEyePlane);
+}
+
+// Paths start with "fog." in every class of message, as in a parameter file.
+TEST(FogFromJson, MessagePathsStartWithFog) {
+  auto fails_with = [](const std::string& json, const std::string& line) {
+    const Result<FogParams> r = fog_from_json(json, "f.json");
+    if (r.ok()) return ::testing::AssertionFailure() << "parsed:\n" << json;
+    return has_line(r.message(), line);
+  };
+  EXPECT_TRUE(fails_with("[1, 2]", "f.json: fog: expected an object, found an array ([1,2])"));
+  EXPECT_TRUE(fails_with(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, 1, 1],
+                             "start_m": 0})",
+                         "f.json: fog.start_m: unknown key \"start_m\"; valid keys in fog (mode "
+                         "\"exp\"): \"mode\", \"density_per_m\", \"colour\", \"distance\""));
+  EXPECT_TRUE(fails_with(R"({"density_per_m": 0.001})",
+                         "f.json: fog.mode: missing required key (a fog needs it)"));
+  EXPECT_TRUE(fails_with(R"({"mode": "exp", "density_per_m": -1, "colour": [1, 1, 1]})",
+                         "f.json: fog.density_per_m = -1: out of range; valid range: [0, inf) "
+                         "m^-1"));
+  EXPECT_TRUE(fails_with(R"({"mode": "medium", "extinction_per_m": 0.002,
+      "density": {"type": "exponential", "scale_height_m": 100, "scale_height_m": 200}})",
+                         "f.json: fog.density.scale_height_m: duplicate key (each key may appear "
+                         "once per object)"));
+  EXPECT_TRUE(fails_with("{\"mode\": \"exp\",\n \"density_per_m\": x}",
+                         "f.json: malformed JSON at line 2, column 19: syntax error while parsing "
+                         "value - invalid literal; last read: '\"density_per_m\": x'"));
+  // A parameter file is not a fog file.
+  EXPECT_TRUE(fails_with(Doc(),
+                         "f.json: fog.bottom_radius_m: unknown key \"bottom_radius_m\"; "
+                         "valid keys in fog (a fog): \"mode\", \"start_m\", \"end_m\", "
+                         "\"colour\", \"distance\", \"density_per_m\", "
+                         "\"extinction_per_m\", \"albedo\", \"phase\", \"density\", "
+                         "\"ambient_radiance\", \"start_distance_m\", \"max_opacity\""));
+  // The default source name.
+  const Result<FogParams> r = fog_from_json(R"({"mode": "fast"})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "fog: fog.mode: unknown fog mode \"fast\"; valid modes: \"linear\", \"exp\", "
+            "\"exp2\", \"medium\"");
+}
+
+// The "fog" value of a parameter file, read on its own, is the same fog.
+TEST(FogFromJson, ReadsTheFogSectionOfAParameterFile) {
+  for (const auto& [name, fog] : EveryFog()) {
+    AtmosphereParams p = earth_preset();
+    p.fog = fog;
+    const std::string section = nlohmann::ordered_json::parse(params_to_json(p)).at("fog").dump(2);
+    const Result<FogParams> back = fog_from_json(section, name);
+    ASSERT_TRUE(back.ok()) << name << ": " << back.message() << "\n" << section;
+    EXPECT_EQ(DiffFog(fog, *back), "") << name << "\n" << section;
+  }
+}
+
 // --- Round trip and files -------------------------------------------------------
 
 AtmosphereParams EveryKind() {
@@ -343,6 +751,11 @@ TEST(ParamsJsonRoundTrip, PresetsAndEveryKindSurviveExactly) {
   for (const auto& name : preset_names()) cases.emplace_back(name, *preset(name));
   cases.emplace_back("every kind", EveryKind());
   cases.emplace_back("empty", AtmosphereParams());
+  for (const auto& [name, fog] : EveryFog()) {
+    AtmosphereParams p = EveryKind();
+    p.fog = fog;
+    cases.emplace_back("fog " + name, p);
+  }
   for (const auto& [name, params] : cases) {
     ASSERT_TRUE(validate(params).ok()) << name << ": " << validate(params).message();
     const std::string json = params_to_json(params);
@@ -419,6 +832,69 @@ TEST(ParamsJsonFiles, UnreadableFileIsAClearError) {
   const Result<AtmosphereParams> dir = load_params_file(kSourceDir + "/presets");
   ASSERT_FALSE(dir.ok());
   EXPECT_NE(dir.message().find("is a directory"), std::string::npos) << dir.message();
+}
+
+// presets/fog/*.json: each holds one fog object (what --fog-params takes).
+TEST(ParamsJsonFiles, FogPresetFilesLoad) {
+  const std::string dir = kSourceDir + "/presets/fog";
+  const std::vector<std::pair<std::string, FogMode>> expected = {
+      {"linear", FogMode::kLinear},
+      {"exp", FogMode::kExp},
+      {"exp2", FogMode::kExp2},
+      {"height-fog", FogMode::kMedium},
+      {"homogeneous-fog", FogMode::kMedium}};
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    files.insert(entry.path().filename().string());
+    const Result<FogParams> fog = load_fog_file(entry.path().string());
+    EXPECT_TRUE(fog.ok()) << fog.message();
+  }
+  std::set<std::string> expected_files;
+  for (const auto& [name, mode] : expected) {
+    expected_files.insert(name + ".json");
+    const Result<FogParams> fog = load_fog_file(dir + "/" + name + ".json");
+    ASSERT_TRUE(fog.ok()) << fog.message();
+    EXPECT_EQ(fog->mode, mode) << name;
+  }
+  EXPECT_EQ(files, expected_files);
+
+  const FogParams height = *load_fog_file(dir + "/height-fog.json");
+  EXPECT_EQ(height.density.type, DensityProfile::Type::kExponential);
+  EXPECT_GT(fog_max_extinction_per_m(height), 0.0);
+  const FogParams homogeneous = *load_fog_file(dir + "/homogeneous-fog.json");
+  EXPECT_EQ(homogeneous.density.type, DensityProfile::Type::kConstant);
+  EXPECT_GT(homogeneous.start_distance_m, 0.0);
+  EXPECT_LT(homogeneous.max_opacity, 1.0);
+}
+
+TEST(ParamsJsonFiles, UnreadableFogFileIsTheSameClearError) {
+  const std::string missing = kSourceDir + "/presets/fog/no-such-fog.json";
+  const Result<FogParams> r = load_fog_file(missing);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(),
+            "cannot read parameter file \"" + missing + "\": No such file or directory");
+  EXPECT_EQ(r.message(), load_params_file(missing).message());
+
+  const std::string dir = kSourceDir + "/presets/fog";
+  const Result<FogParams> d = load_fog_file(dir);
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.message(), "cannot read parameter file \"" + dir + "\": it is a directory");
+  EXPECT_EQ(d.message(), load_params_file(dir).message());
+}
+
+TEST(ParamsJsonFiles, ErrorsInAFogFileNameTheFile) {
+  const std::string dir = ATMOSPHERE_TEST_OUTPUT_DIR;
+  std::string command = "mkdir -p '" + dir + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string path = dir + "/params_json_bad_fog.json";
+  {
+    std::ofstream out(path);
+    out << "{\n  \"mode\": \"medium\",\n  \"extinction_per_m\": 0.002,\n"
+           "  \"density\": {\"type\": \"constant\"},\n  \"max_opacity\": 2\n}\n";
+  }
+  const Result<FogParams> r = load_fog_file(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(), path + ": fog.max_opacity = 2: out of range; valid range: [0, 1]");
 }
 
 TEST(ParamsJsonFiles, ErrorsInAFileNameTheFile) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "atmosphere/params.h"
+#include "params_internal.h"
 
 namespace atmosphere {
 namespace {
@@ -31,6 +32,14 @@ std::string child_path(const std::string& parent, std::string_view key) {
 }
 
 std::string display_path(const std::string& path) { return path.empty() ? "the top level" : path; }
+
+// A short excerpt of a value's JSON text.
+std::string excerpt(const Json& j) {
+  std::string text = j.dump();
+  constexpr size_t kMaxExcerpt = 40;
+  if (text.size() > kMaxExcerpt) text = text.substr(0, kMaxExcerpt) + "...";
+  return text;
+}
 
 // "a string (\"8000\")": the JSON type of a value and a short excerpt of it.
 std::string describe_found(const Json& j) {
@@ -54,10 +63,7 @@ std::string describe_found(const Json& j) {
       article = "a number";
       break;
   }
-  std::string text = j.dump();
-  constexpr size_t kMaxExcerpt = 40;
-  if (text.size() > kMaxExcerpt) text = text.substr(0, kMaxExcerpt) + "...";
-  return article + " (" + text + ")";
+  return article + " (" + excerpt(j) + ")";
 }
 
 // Edit distance, for "did you mean" suggestions.
@@ -176,6 +182,31 @@ class Reader {
     return ok;
   }
 
+  // The value of the enumeration named `name` (the value at `path`); otherwise an
+  // error naming the `thing` ("profile type") and the valid names (`plural`).
+  template <class E, size_t N>
+  bool named(const std::string& path, const std::string& name, const detail::Named<E> (&names)[N],
+             const std::string& thing, const std::string& plural, E* out) {
+    if (detail::value_of(names, name, out)) return true;
+    error(path, "unknown " + thing + " \"" + name + "\"; valid " + plural + ": " +
+                    detail::name_list(names, true));
+    return false;
+  }
+
+  // COLOUR: [r, g, b], exactly three numbers.
+  void colour(const Json& j, const std::string& path, glm::dvec3* out) {
+    if (!j.is_array() || j.size() != 3) {
+      const std::string found =
+          j.is_array() ? "an array of " + std::to_string(j.size()) + " (" + excerpt(j) + ")"
+                       : describe_found(j);
+      error(path, "expected an array of 3 numbers [r, g, b], found " + found);
+      return;
+    }
+    for (size_t i = 0; i < 3; ++i) {
+      number(j[i], path + "[" + std::to_string(i) + "]", &(*out)[static_cast<glm::length_t>(i)]);
+    }
+  }
+
   // SPEC: a number, {"at_nm", "value", "angstrom_exponent"} or {"nm", "value"}.
   // Empty or mismatched tables are left to validate(), which names them the same.
   bool spectrum(const Json& j, const std::string& path, SpectrumSpec* out) {
@@ -218,30 +249,37 @@ class Reader {
   bool profile(const Json& j, const std::string& path, DensityProfile* out) {
     if (!expect_object(j, path)) return false;
     const size_t errors_before = errors_.size();
-    std::string type;
-    if (!string_key(j, path, "type", true, &type, "a density profile")) {
+    std::string type_name;
+    if (!string_key(j, path, "type", true, &type_name, "a density profile")) {
       check_keys(j, path, {"type", "scale_height_m", "center_m", "half_width_m"},
                  "a density profile");
       return false;
     }
-    if (type == "exponential") {
-      check_keys(j, path, {"type", "scale_height_m"}, "an exponential profile");
-      double h = 0.0;
-      number_key(j, path, "scale_height_m", true, &h, "an exponential profile");
-      *out = DensityProfile::exponential(h);
-    } else if (type == "tent") {
-      check_keys(j, path, {"type", "center_m", "half_width_m"}, "a tent profile");
-      double center = 0.0, half_width = 0.0;
-      number_key(j, path, "center_m", true, &center, "a tent profile");
-      number_key(j, path, "half_width_m", true, &half_width, "a tent profile");
-      *out = DensityProfile::tent(center, half_width);
-    } else if (type == "constant") {
-      check_keys(j, path, {"type"}, "a constant profile");
-      *out = DensityProfile::constant();
-    } else {
-      error(child_path(path, "type"),
-            "unknown profile type \"" + type +
-                "\"; valid types: \"exponential\", \"tent\", \"constant\"");
+    DensityProfile::Type type = DensityProfile::Type::kConstant;
+    if (!named(child_path(path, "type"), type_name, detail::kProfileTypeNames, "profile type",
+               "types", &type)) {
+      return false;
+    }
+    switch (type) {
+      case DensityProfile::Type::kExponential: {
+        check_keys(j, path, {"type", "scale_height_m"}, "an exponential profile");
+        double h = 0.0;
+        number_key(j, path, "scale_height_m", true, &h, "an exponential profile");
+        *out = DensityProfile::exponential(h);
+        break;
+      }
+      case DensityProfile::Type::kTent: {
+        check_keys(j, path, {"type", "center_m", "half_width_m"}, "a tent profile");
+        double center = 0.0, half_width = 0.0;
+        number_key(j, path, "center_m", true, &center, "a tent profile");
+        number_key(j, path, "half_width_m", true, &half_width, "a tent profile");
+        *out = DensityProfile::tent(center, half_width);
+        break;
+      }
+      case DensityProfile::Type::kConstant:
+        check_keys(j, path, {"type"}, "a constant profile");
+        *out = DensityProfile::constant();
+        break;
     }
     return errors_.size() == errors_before;
   }
@@ -277,16 +315,10 @@ class Reader {
       const std::string phase_path = child_path(path, "phase");
       if (expect_object(*phase, phase_path)) {
         check_keys(*phase, phase_path, {"model", "g"}, "the Mie phase function");
-        std::string model = "henyey-greenstein";
-        string_key(*phase, phase_path, "model", false, &model);
-        if (model == "henyey-greenstein") {
-          medium.phase_model = MiePhaseModel::kHenyeyGreenstein;
-        } else if (model == "cornette-shanks") {
-          medium.phase_model = MiePhaseModel::kCornetteShanks;
-        } else {
-          error(child_path(phase_path, "model"),
-                "unknown phase model \"" + model +
-                    "\"; valid models: \"henyey-greenstein\", \"cornette-shanks\"");
+        std::string model;
+        if (string_key(*phase, phase_path, "model", false, &model)) {
+          named(child_path(phase_path, "model"), model, detail::kMiePhaseModelNames, "phase model",
+                "models", &medium.phase_model);
         }
         number_key(*phase, phase_path, "g", true, &medium.g, "the Mie phase function");
       }
@@ -307,14 +339,103 @@ class Reader {
     params->ozone = std::move(medium);
   }
 
+  // The fog medium's phase function: {"model": "henyey-greenstein", "g"}, the
+  // model optional (the only one a fog has), g required as in the Mie medium.
+  void fog_phase(const Json& j, const std::string& path, double* g) {
+    if (!expect_object(j, path)) return;
+    check_keys(j, path, {"model", "g"}, "the fog phase function");
+    std::string model;
+    if (string_key(j, path, "model", false, &model) && model != detail::kFogPhaseModelName) {
+      error(child_path(path, "model"), "unsupported phase model \"" + model +
+                                           "\" for fog; valid models: \"" +
+                                           std::string(detail::kFogPhaseModelName) + "\"");
+    }
+    number_key(j, path, "g", true, g, "the fog phase function");
+  }
+
+  // FOG (fog.h): {"mode": "linear", "start_m", "end_m", "colour", "distance"},
+  // {"mode": "exp" | "exp2", "density_per_m", "colour", "distance"} or
+  // {"mode": "medium", "extinction_per_m", "albedo", "phase", "density",
+  // "ambient_radiance", "start_distance_m", "max_opacity"}. Each mode allows only
+  // its own keys; the fields of the other modes keep FogParams' defaults.
+  void fog_section(const Json& j, const std::string& path, FogParams* out) {
+    if (!expect_object(j, path)) return;
+    static const std::vector<std::string> kLinearKeys = {"mode", "start_m", "end_m", "colour",
+                                                         "distance"};
+    static const std::vector<std::string> kExpKeys = {"mode", "density_per_m", "colour",
+                                                      "distance"};
+    static const std::vector<std::string> kMediumKeys = {
+        "mode",    "extinction_per_m", "albedo",           "phase",
+        "density", "ambient_radiance", "start_distance_m", "max_opacity"};
+    std::string mode_name;
+    if (!string_key(j, path, "mode", true, &mode_name, "a fog")) {
+      std::vector<std::string> every_key;
+      for (const auto* keys : {&kLinearKeys, &kExpKeys, &kMediumKeys}) {
+        for (const auto& key : *keys) {
+          if (std::find(every_key.begin(), every_key.end(), key) == every_key.end()) {
+            every_key.push_back(key);
+          }
+        }
+      }
+      check_keys(j, path, every_key, "a fog");
+      return;
+    }
+    FogParams fog;
+    if (!named(child_path(path, "mode"), mode_name, detail::kFogModeNames, "fog mode", "modes",
+               &fog.mode)) {
+      return;
+    }
+    const std::string what = "mode \"" + mode_name + "\"";
+
+    if (fog.mode == FogMode::kMedium) {
+      check_keys(j, path, kMediumKeys, what);
+      if (const Json* e = find(j, path, "extinction_per_m", true, what)) {
+        spectrum(*e, child_path(path, "extinction_per_m"), &fog.extinction_per_m);
+      }
+      if (const Json* a = find(j, path, "albedo", false)) {
+        spectrum(*a, child_path(path, "albedo"), &fog.albedo);
+      }
+      if (const Json* phase = find(j, path, "phase", false)) {
+        fog_phase(*phase, child_path(path, "phase"), &fog.g);
+      }
+      if (const Json* d = find(j, path, "density", true, what)) {
+        profile(*d, child_path(path, "density"), &fog.density);
+      }
+      if (const Json* a = find(j, path, "ambient_radiance", false)) {
+        spectrum(*a, child_path(path, "ambient_radiance"), &fog.ambient_radiance);
+      }
+      number_key(j, path, "start_distance_m", false, &fog.start_distance_m);
+      number_key(j, path, "max_opacity", false, &fog.max_opacity);
+    } else {
+      if (fog.mode == FogMode::kLinear) {
+        check_keys(j, path, kLinearKeys, what);
+        number_key(j, path, "start_m", true, &fog.start_m, what);
+        number_key(j, path, "end_m", true, &fog.end_m, what);
+      } else {
+        check_keys(j, path, kExpKeys, what);
+        number_key(j, path, "density_per_m", true, &fog.density_per_m, what);
+      }
+      if (const Json* c = find(j, path, "colour", true, what)) {
+        colour(*c, child_path(path, "colour"), &fog.colour);
+      }
+      std::string distance;
+      if (string_key(j, path, "distance", false, &distance)) {
+        named(child_path(path, "distance"), distance, detail::kFogDistanceNames, "fog distance",
+              "distances", &fog.distance);
+      }
+    }
+    *out = std::move(fog);
+  }
+
   // The whole document. Required: bottom_radius_m, top_radius_m. Optional:
   // rayleigh, mie, ozone (absent: no such medium), ground_albedo (0),
-  // solar_irradiance (ASTM G-173), sun_angular_radius_rad (0.004675 rad).
+  // solar_irradiance (ASTM G-173), sun_angular_radius_rad (0.004675 rad), fog
+  // (absent: no fog).
   void document(const Json& j, AtmosphereParams* params) {
     if (!expect_object(j, "")) return;
     check_keys(j, "",
                {"bottom_radius_m", "top_radius_m", "rayleigh", "mie", "ozone", "ground_albedo",
-                "solar_irradiance", "sun_angular_radius_rad"},
+                "solar_irradiance", "sun_angular_radius_rad", "fog"},
                "the atmosphere parameters");
     number_key(j, "", "bottom_radius_m", true, &params->bottom_radius_m);
     number_key(j, "", "top_radius_m", true, &params->top_radius_m);
@@ -328,6 +449,11 @@ class Reader {
       spectrum(*s, "solar_irradiance", &params->solar_irradiance);
     }
     number_key(j, "", "sun_angular_radius_rad", false, &params->sun_angular_radius_rad);
+    if (const Json* f = find(j, "", "fog", false)) {
+      FogParams fog;
+      fog_section(*f, "fog", &fog);
+      params->fog = std::move(fog);
+    }
   }
 
  private:
@@ -338,6 +464,10 @@ class Reader {
 // tracking the path of the container being parsed.
 class DuplicateKeyFinder {
  public:
+  // `root`: the path of the document itself ("" for a parameter file, "fog" for a
+  // fog file).
+  explicit DuplicateKeyFinder(std::string root) : root_(std::move(root)) {}
+
   bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
     switch (event) {
       case Json::parse_event_t::object_start:
@@ -382,7 +512,7 @@ class DuplicateKeyFinder {
 
   // The path of the innermost container (the top frame).
   std::string container_path() const {
-    std::string path;
+    std::string path = root_;
     for (size_t i = 0; i + 1 < stack_.size(); ++i) {
       const Frame& f = stack_[i];
       path = f.is_object ? child_path(path, f.key) : path + "[" + std::to_string(f.index) + "]";
@@ -390,6 +520,7 @@ class DuplicateKeyFinder {
     return path;
   }
 
+  std::string root_;
   std::vector<Frame> stack_;
   std::vector<std::string> duplicates_;
 };
@@ -469,20 +600,47 @@ Json spectrum_json(const SpectrumSpec& spec) {
 
 Json profile_json(const DensityProfile& profile) {
   Json j = Json::object();
+  j["type"] = detail::name_of(detail::kProfileTypeNames, profile.type);
   switch (profile.type) {
     case DensityProfile::Type::kExponential:
-      j["type"] = "exponential";
       j["scale_height_m"] = profile.scale_height_m;
       break;
     case DensityProfile::Type::kTent:
-      j["type"] = "tent";
       j["center_m"] = profile.center_m;
       j["half_width_m"] = profile.half_width_m;
       break;
     case DensityProfile::Type::kConstant:
-      j["type"] = "constant";
       break;
   }
+  return j;
+}
+
+// Writes every key of the fog's mode, defaults included, in the order the reader
+// documents them.
+Json fog_json(const FogParams& fog) {
+  Json j = Json::object();
+  j["mode"] = detail::name_of(detail::kFogModeNames, fog.mode);
+  if (fog.mode == FogMode::kMedium) {
+    j["extinction_per_m"] = spectrum_json(fog.extinction_per_m);
+    j["albedo"] = spectrum_json(fog.albedo);
+    Json phase = Json::object();
+    phase["model"] = detail::kFogPhaseModelName;
+    phase["g"] = fog.g;
+    j["phase"] = phase;
+    j["density"] = profile_json(fog.density);
+    j["ambient_radiance"] = spectrum_json(fog.ambient_radiance);
+    j["start_distance_m"] = fog.start_distance_m;
+    j["max_opacity"] = fog.max_opacity;
+    return j;
+  }
+  if (fog.mode == FogMode::kLinear) {
+    j["start_m"] = fog.start_m;
+    j["end_m"] = fog.end_m;
+  } else {
+    j["density_per_m"] = fog.density_per_m;
+  }
+  j["colour"] = Json::array({fog.colour.r, fog.colour.g, fog.colour.b});
+  j["distance"] = detail::name_of(detail::kFogDistanceNames, fog.distance);
   return j;
 }
 
@@ -551,13 +709,14 @@ void write(const Json& j, size_t indent, std::string& out) {
   }
 }
 
-}  // namespace
-
-Result<AtmosphereParams> params_from_json(std::string_view text, std::string_view source) {
-  Json document;
-  DuplicateKeyFinder duplicates;
+// Parses `text` strictly (duplicate keys are errors; their paths start at
+// `root`, the document's own path). On failure the message has one line per
+// problem, each prefixed by `source`.
+Status parse_document(std::string_view text, std::string_view source, const std::string& root,
+                      Json* document) {
+  DuplicateKeyFinder duplicates(root);
   try {
-    document = Json::parse(text.begin(), text.end(), std::ref(duplicates));
+    *document = Json::parse(text.begin(), text.end(), std::ref(duplicates));
   } catch (const Json::parse_error& e) {
     // e.byte is the 1-based offset of the character that could not be read.
     const size_t offset = e.byte > 0 ? static_cast<size_t>(e.byte - 1) : 0;
@@ -577,22 +736,35 @@ Result<AtmosphereParams> params_from_json(std::string_view text, std::string_vie
     return Error{message + ": " + parse_error_reason(what)};
   }
   if (!duplicates.duplicates().empty()) return prefixed(source, duplicates.duplicates());
+  return Status::ok_status();
+}
 
-  AtmosphereParams params;
+// The steps every document of the format goes through: parse (root: the
+// document's own path), read the structure into a T with `read`, then check its
+// values with `check`. Only a structurally correct document is checked.
+template <class T, class Read, class Check>
+Result<T> from_json(std::string_view text, std::string_view source, const std::string& root,
+                    Read read, Check check) {
+  Json document;
+  const Status parsed = parse_document(text, source, root, &document);
+  if (!parsed.ok()) return Error{parsed.message()};
+
+  T value;
   Reader reader;
   try {
-    reader.document(document, &params);
+    read(reader, document, &value);
   } catch (const std::exception& e) {  // not expected: every access is type-checked
     return Error{std::string(source) + ": " + e.what()};
   }
   if (reader.failed()) return prefixed(source, reader.errors());
 
-  const Status status = validate(params);
+  const Status status = check(value);
   if (!status.ok()) return prefixed(source, status.message());
-  return params;
+  return value;
 }
 
-Result<AtmosphereParams> load_params_file(const std::string& path) {
+// The whole of the file at `path`, or why it cannot be read.
+Status read_file(const std::string& path, std::string* text) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     return Error{"cannot read parameter file \"" + path + "\": it is a directory"};
@@ -601,12 +773,43 @@ Result<AtmosphereParams> load_params_file(const std::string& path) {
   if (!in) {
     return Error{"cannot read parameter file \"" + path + "\": " + std::strerror(errno)};
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::ostringstream contents;
+  contents << in.rdbuf();
   if (in.bad()) {
     return Error{"cannot read parameter file \"" + path + "\": " + std::strerror(errno)};
   }
-  return params_from_json(text.str(), path);
+  *text = contents.str();
+  return Status::ok_status();
+}
+
+}  // namespace
+
+Result<AtmosphereParams> params_from_json(std::string_view text, std::string_view source) {
+  return from_json<AtmosphereParams>(
+      text, source, "",
+      [](Reader& reader, const Json& j, AtmosphereParams* params) { reader.document(j, params); },
+      [](const AtmosphereParams& params) { return validate(params); });
+}
+
+Result<FogParams> fog_from_json(std::string_view text, std::string_view source) {
+  return from_json<FogParams>(
+      text, source, "fog",
+      [](Reader& reader, const Json& j, FogParams* fog) { reader.fog_section(j, "fog", fog); },
+      detail::validate_fog);
+}
+
+Result<AtmosphereParams> load_params_file(const std::string& path) {
+  std::string text;
+  const Status status = read_file(path, &text);
+  if (!status.ok()) return Error{status.message()};
+  return params_from_json(text, path);
+}
+
+Result<FogParams> load_fog_file(const std::string& path) {
+  std::string text;
+  const Status status = read_file(path, &text);
+  if (!status.ok()) return Error{status.message()};
+  return fog_from_json(text, path);
 }
 
 std::string params_to_json(const AtmosphereParams& params) {
@@ -625,9 +828,7 @@ std::string params_to_json(const AtmosphereParams& params) {
     m["extinction_per_m"] = spectrum_json(params.mie->extinction_per_m);
     m["density"] = profile_json(params.mie->density);
     Json phase = Json::object();
-    phase["model"] = params.mie->phase_model == MiePhaseModel::kCornetteShanks
-                         ? "cornette-shanks"
-                         : "henyey-greenstein";
+    phase["model"] = detail::name_of(detail::kMiePhaseModelNames, params.mie->phase_model);
     phase["g"] = params.mie->g;
     m["phase"] = phase;
     j["mie"] = m;
@@ -641,6 +842,7 @@ std::string params_to_json(const AtmosphereParams& params) {
   j["ground_albedo"] = spectrum_json(params.ground_albedo);
   j["solar_irradiance"] = spectrum_json(params.solar_irradiance);
   j["sun_angular_radius_rad"] = params.sun_angular_radius_rad;
+  if (params.fog) j["fog"] = fog_json(*params.fog);
   std::string out;
   write(j, 0, out);
   out += "\n";

@@ -31,4 +31,12 @@ inline ::testing::AssertionResult has_line_with_all(const std::string& message,
   return ::testing::AssertionFailure() << "no line holds " << wanted << "in:\n" << message;
 }
 
+// Success when one line of `message` is exactly `line`.
+inline ::testing::AssertionResult has_line(const std::string& message, const std::string& line) {
+  for (const auto& l : lines_of(message)) {
+    if (l == line) return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "no line is\n  " << line << "\nin:\n" << message;
+}
+
 }  // namespace atmosphere::testing
