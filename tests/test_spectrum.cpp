@@ -37,6 +37,29 @@ TEST(Spectrum, TableInterpolatesAndClamps) {
   EXPECT_DOUBLE_EQ(SpectrumSpec::constant(4.0).at(123.0), 4.0);
 }
 
+// max_value is the largest value over 360-830 nm: a power law's at one end, a
+// table's at an end or at a node inside the range.
+TEST(Spectrum, MaxValueOverTheVisibleRange) {
+  EXPECT_EQ(SpectrumSpec::constant(3.0).max_value(), 3.0);
+  EXPECT_EQ(SpectrumSpec::constant(-2.0).max_value(), -2.0);
+  // Falling with wavelength: largest at 360 nm, (550/360)^4.
+  EXPECT_NEAR(SpectrumSpec::power_law(1.0, 550.0, 4.0).max_value(),
+              (550.0 * 550.0 * 550.0 * 550.0) / (360.0 * 360.0 * 360.0 * 360.0), 1e-14);
+  // Rising with wavelength: largest at 830 nm, 830/550.
+  EXPECT_NEAR(SpectrumSpec::power_law(1.0, 550.0, -1.0).max_value(), 830.0 / 550.0, 1e-15);
+  // A negative power law is largest where its magnitude is smallest: at 830 nm.
+  EXPECT_NEAR(SpectrumSpec::power_law(-1.0, 550.0, 1.0).max_value(), -550.0 / 830.0, 1e-15);
+  // A peak at an inner node.
+  EXPECT_EQ(SpectrumSpec::table({400.0, 500.0, 600.0}, {1.0, 5.0, 2.0}).max_value(), 5.0);
+  // Clamped outside the table: the end values.
+  EXPECT_EQ(SpectrumSpec::table({400.0, 700.0}, {1.0, 2.0}).max_value(), 2.0);
+  EXPECT_EQ(SpectrumSpec::table({550.0}, {7.0}).max_value(), 7.0);
+  // Nodes outside 360-830 nm do not count; the value at the range's end does:
+  // 10 + (360 - 300) / 100 * (0 - 10) = 4 at 360 nm, 10 * 30 / 100 = 3 at 830 nm.
+  EXPECT_NEAR(SpectrumSpec::table({300.0, 400.0}, {10.0, 0.0}).max_value(), 4.0, 1e-14);
+  EXPECT_NEAR(SpectrumSpec::table({800.0, 900.0}, {0.0, 10.0}).max_value(), 3.0, 1e-14);
+}
+
 TEST(SpectralData, TablesCoverTheVisibleRange) {
   const CmfTable& cmf = cie1931_table();
   ASSERT_EQ(cmf.nm.size(), 95u);
