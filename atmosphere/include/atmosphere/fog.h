@@ -44,10 +44,10 @@ struct FogParams {
   FogMode mode = FogMode::kExp;
 
   // --- The GL modes ---
-  double start_m = 0.0;                   // kLinear: m, finite, != end_m
-  double end_m = 1.0;                     // kLinear: m, finite
-  double density_per_m = 0.0;             // kExp, kExp2: m^-1, >= 0
-  glm::dvec3 colour{0.0};                 // linear sRGB, cd m^-2, each >= 0
+  double start_m = 0.0;        // kLinear: m, finite, != end_m
+  double end_m = 1.0;          // kLinear: m, finite
+  double density_per_m = 0.0;  // kExp, kExp2: m^-1, >= 0
+  glm::dvec3 colour{0.0};      // linear sRGB, cd m^-2, each >= 0
   FogDistance distance = FogDistance::kEyePlane;
 
   // --- kMedium ---
