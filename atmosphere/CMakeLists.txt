@@ -3,15 +3,16 @@
 # (OSMesa context, image files) is a separate target so an engine does not pull in
 # OSMesa.
 file(GLOB ATMOSPHERE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB ATMOSPHERE_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/*.cpp)
+file(GLOB_RECURSE ATMOSPHERE_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/*.cpp)
 file(GLOB ATMOSPHERE_HEADLESS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/headless/*.cpp)
 file(GLOB ATMOSPHERE_DATA_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv)
-file(GLOB ATMOSPHERE_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+file(GLOB ATMOSPHERE_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/shared/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders/passes/*.glsl)
 
 atmosphere_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp ${ATMOSPHERE_DATA_FILES})
 atmosphere_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
-                       ${ATMOSPHERE_SHADER_FILES})
+                       ${ATMOSPHERE_SHADER_FILES} TABLE kShaderFiles)
 
 add_library(atmosphere ${ATMOSPHERE_CORE_SOURCES} ${ATMOSPHERE_GL_SOURCES}
                        ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp

@@ -8,8 +8,11 @@ file(GLOB ATMOSPHERE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 file(GLOB ATMOSPHERE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 
 add_library(atmosphere_test_support STATIC ${ATMOSPHERE_TEST_SUPPORT})
+# shaders/shared is on the path for the nested includes of the test-only GLSL
+# (support/shader_test_functions.glsl) when it is compiled as C++.
 target_include_directories(atmosphere_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${PROJECT_SOURCE_DIR}/atmosphere/src ${PROJECT_SOURCE_DIR})
+                           ${PROJECT_SOURCE_DIR}/atmosphere/src ${PROJECT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/shaders/shared)
 target_link_libraries(atmosphere_test_support PUBLIC atmosphere::atmosphere atmosphere::headless
                                                      GTest::gtest nlohmann_json::nlohmann_json)
 atmosphere_warnings(atmosphere_test_support)

@@ -16,8 +16,8 @@
 #include "atmosphere/params.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/units.h"
-#include "gl/gl_api.h"
-#include "gl/gl_program.h"
+#include "gl/core/gl_api.h"
+#include "gl/core/gl_program.h"
 #include "support/gpu_support.h"
 
 namespace atmosphere {

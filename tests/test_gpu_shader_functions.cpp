@@ -1,33 +1,36 @@
-// CPU vs GPU: the shared maths of shaders/atmosphere_functions.glsl evaluated by
-// the GPU (a test fragment shader that includes the file, one input per texel,
-// results in an RGBA32F target) and by its C++ compilation (shader_functions.h)
-// on bit-identical float inputs (read by texelFetch from a float texture). Both run
-// the same function bodies in float, so they differ only by the rounding of the
-// built-ins (sqrt, exp, pow, asin are not correctly rounded on either side) and by
-// how the compilers contract a*b+c into fused multiply-adds. The bounds are
-// therefore float tolerances: a few units of 2^-24 relative to each quantity's
-// natural scale, scaled by how many rounded operations feed it (see each check).
+// CPU vs GPU: the shared maths of shaders/shared/*.glsl evaluated by the GPU (a
+// test fragment shader, one input per texel, results in an RGBA32F target) and by
+// its C++ compilation (shader_functions.h) on bit-identical float inputs (read by
+// texelFetch from a float texture), through one switch of test cases that both
+// compile (evaluate_test_function in tests/support/shader_test_functions.glsl),
+// with the atmosphere uploaded as the passes get it: the std140 uniform block
+// filled from its C++ twin. Both run the same function bodies in float, so they
+// differ only by the rounding of the built-ins (sqrt, exp, pow, asin are not
+// correctly rounded on either side) and by how the compilers contract a*b+c into
+// fused multiply-adds. The bounds are therefore float tolerances: a few units of
+// 2^-24 relative to each quantity's natural scale, scaled by how many rounded
+// operations feed it (see each check).
 #include <GL/glcorearb.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "atmosphere/colour.h"
 #include "atmosphere/headless.h"
 #include "atmosphere/params.h"
-#include "atmosphere/shader_atmosphere.h"
-#include "atmosphere/transmittance_table.h"
-#include "gl/gl_api.h"
-#include "gl/gl_program.h"
-#include "shader_functions.h"
+#include "atmosphere/renderer.h"
+#include "gl/core/gl_api.h"
+#include "gl/core/gl_program.h"
+#include "gl/core/shader_library.h"
 #include "support/gpu_support.h"
-
-namespace atmosphere::embedded {
-extern const char kAtmosphereFunctionsGlsl[];
-}  // namespace atmosphere::embedded
+#include "support/shader_test_functions.h"
+#include "transmittance_table.h"
 
 namespace atmosphere {
 namespace {
@@ -38,168 +41,54 @@ using testing::shared_context;
 constexpr double kEps = 0x1p-24;  // float unit roundoff
 constexpr int kWidth = 64;
 
-// The functions under test, by id; each writes a vec4.
 const char kTestShader[] = R"glsl(#version 330 core
-#include "atmosphere_functions.glsl"
-uniform AtmosphereParameters u_atmosphere;
-uniform AtmosphereBand u_band;
-uniform sampler2DArray u_transmittance;
+#include "uniforms.glsl"
+#include "shader_test_functions.glsl"
 uniform sampler2D u_inputs;   // (r, mu, mu_s, nu) per texel
 uniform sampler2D u_inputs2;  // (d, unused...) per texel
 uniform int u_function;
 out vec4 result;
 
-vec4 evaluate(int f, vec4 in0, vec4 in1) {
-  float r = in0.x;
-  float mu = in0.y;
-  float mu_s = in0.z;
-  float nu = in0.w;
-  float d = in1.x;
-  bool ground = ray_intersects_ground(u_atmosphere, r, mu);
-  if (f == 0) {
-    return vec4(distance_to_top_atmosphere_boundary(u_atmosphere, r, mu),
-                ground ? distance_to_bottom_atmosphere_boundary(u_atmosphere, r, mu) : 0.0f,
-                ground ? 1.0f : 0.0f, radius_at_distance(r, mu, d));
-  }
-  if (f == 1) {
-    float r_d = clamp_radius(u_atmosphere, radius_at_distance(r, mu, d));
-    return vec4(get_transmittance_texture_uv_from_r_mu(u_atmosphere, r, max(mu, -get_horizon_distance(u_atmosphere, r) / r)),
-                get_sun_visible_fraction(u_atmosphere, r, mu_s),
-                cosine_at_distance(r, mu_s, nu, d, r_d));
-  }
-  if (f == 2) {
-    return vec4(rayleigh_phase_function(nu), henyey_greenstein_phase_function(u_atmosphere.mie_g, nu),
-                cornette_shanks_phase_function(u_atmosphere.mie_g, nu),
-                mie_phase_function(u_atmosphere, nu));
-  }
-  if (f == 3) {
-    return vec4(get_densities(u_atmosphere, r - u_atmosphere.bottom_radius), clamp_radius(u_atmosphere, r));
-  }
-  if (f == 4) {
-    return compute_optical_depth_to_top_atmosphere_boundary(u_atmosphere, u_band, r, abs(mu), 40);
-  }
-  if (f == 5) {
-    return get_transmittance_to_top_atmosphere_boundary(u_atmosphere, u_transmittance, 0, r, mu);
-  }
-  if (f == 6) {
-    return get_transmittance(u_atmosphere, u_transmittance, 0, r, mu, d, ground);
-  }
-  if (f == 7 || f == 8 || f == 9) {
-    vec4 rayleigh;
-    vec4 mie;
-    float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, ground);
-    compute_single_scattering(u_atmosphere, u_band, u_transmittance, 0, r, mu, mu_s, nu,
-                              distance, 16, f == 9, 16, rayleigh, mie);
-    return f == 8 ? mie : rayleigh;
-  }
-  if (f == 10) {
-    return compute_ground_radiance(u_atmosphere, u_band, u_transmittance, 0, r, mu, mu_s, nu);
-  }
-  if (f == 11) {
-    return compute_sun_disk_radiance(u_atmosphere, u_band, u_transmittance, 0, r, mu, nu);
-  }
-  if (f == 12) {
-    return get_transmittance_to_sun(u_atmosphere, u_transmittance, 0, r, mu_s);
-  }
-  if (f >= 14 && f <= 16) {
-    vec4 radiance;
-    vec4 transmittance;
-    float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, ground);
-    compute_single_scattering_marched(u_atmosphere, u_band, u_transmittance, 0, r, mu, mu_s, nu,
-                                      distance, 8, 2, f == 16, 16, radiance, transmittance);
-    return f == 15 ? transmittance : radiance;
-  }
-  if (f == 17) {
-    float distance = distance_to_nearest_atmosphere_boundary(u_atmosphere, r, mu, ground);
-    float t_p = clamp(-r * mu, 0.0f, distance);
-    int near = get_view_march_near_segments(t_p, distance, 8);
-    int far = get_view_march_far_segments(t_p, distance, 8);
-    return vec4(get_view_march_node_distance(t_p, distance, near, far, 3, 1),
-                get_view_march_node_distance(t_p, distance, near, far, 3, 7),
-                get_view_march_node_distance(t_p, distance, near, far, 3, 13),
-                get_view_march_node_distance(t_p, distance, near, far, 3, 24));
-  }
-  float r2 = r;
-  float mu2 = mu;
-  float offset;
-  bool inside = move_to_top_atmosphere_boundary(u_atmosphere, r2, mu2, offset);
-  return vec4(r2, mu2, offset, inside ? 1.0f : 0.0f);
-}
-
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  result = evaluate(u_function, texelFetch(u_inputs, p, 0), texelFetch(u_inputs2, p, 0));
+  result = evaluate_test_function(u_function, u_transmittance, texelFetch(u_inputs, p, 0),
+                                  texelFetch(u_inputs2, p, 0));
 }
 )glsl";
 
-// The same in C++ (the functions come from shader_functions.h).
-sh::vec4 evaluate_cpu(int f, const sh::AtmosphereParameters& atm, const sh::AtmosphereBand& band,
-                      const sh::sampler2DArray& tex, sh::vec4 in0, sh::vec4 in1) {
-  using namespace sh;  // NOLINT
-  const float r = in0.x, mu = in0.y, mu_s = in0.z, nu = in0.w, d = in1.x;
-  const bool ground = ray_intersects_ground(atm, r, mu);
-  switch (f) {
-    case 0:
-      return vec4(distance_to_top_atmosphere_boundary(atm, r, mu),
-                  ground ? distance_to_bottom_atmosphere_boundary(atm, r, mu) : 0.0f,
-                  ground ? 1.0f : 0.0f, radius_at_distance(r, mu, d));
-    case 1: {
-      const float r_d = clamp_radius(atm, radius_at_distance(r, mu, d));
-      return vec4(get_transmittance_texture_uv_from_r_mu(
-                      atm, r, std::max(mu, -get_horizon_distance(atm, r) / r)),
-                  get_sun_visible_fraction(atm, r, mu_s), cosine_at_distance(r, mu_s, nu, d, r_d));
-    }
-    case 2:
-      return vec4(rayleigh_phase_function(nu), henyey_greenstein_phase_function(atm.mie_g, nu),
-                  cornette_shanks_phase_function(atm.mie_g, nu), mie_phase_function(atm, nu));
-    case 3:
-      return vec4(get_densities(atm, r - atm.bottom_radius), clamp_radius(atm, r));
-    case 4:
-      return compute_optical_depth_to_top_atmosphere_boundary(atm, band, r, std::abs(mu), 40);
-    case 5:
-      return get_transmittance_to_top_atmosphere_boundary(atm, tex, 0, r, mu);
-    case 6:
-      return get_transmittance(atm, tex, 0, r, mu, d, ground);
-    case 7:
-    case 8:
-    case 9: {
-      vec4 rayleigh, mie;
-      const float distance = distance_to_nearest_atmosphere_boundary(atm, r, mu, ground);
-      compute_single_scattering(atm, band, tex, 0, r, mu, mu_s, nu, distance, 16, f == 9, 16,
-                                rayleigh, mie);
-      return f == 8 ? mie : rayleigh;
-    }
-    case 10:
-      return compute_ground_radiance(atm, band, tex, 0, r, mu, mu_s, nu);
-    case 11:
-      return compute_sun_disk_radiance(atm, band, tex, 0, r, mu, nu);
-    case 12:
-      return get_transmittance_to_sun(atm, tex, 0, r, mu_s);
-    case 14:
-    case 15:
-    case 16: {
-      vec4 radiance, transmittance;
-      const float distance = distance_to_nearest_atmosphere_boundary(atm, r, mu, ground);
-      compute_single_scattering_marched(atm, band, tex, 0, r, mu, mu_s, nu, distance, 8, 2, f == 16,
-                                        16, radiance, transmittance);
-      return f == 15 ? transmittance : radiance;
-    }
-    case 17: {
-      const float distance = distance_to_nearest_atmosphere_boundary(atm, r, mu, ground);
-      const float t_p = clamp(-r * mu, 0.0f, distance);
-      const int near = get_view_march_near_segments(t_p, distance, 8);
-      const int far = get_view_march_far_segments(t_p, distance, 8);
-      return vec4(get_view_march_node_distance(t_p, distance, near, far, 3, 1),
-                  get_view_march_node_distance(t_p, distance, near, far, 3, 7),
-                  get_view_march_node_distance(t_p, distance, near, far, 3, 13),
-                  get_view_march_node_distance(t_p, distance, near, far, 3, 24));
-    }
-    default: {
-      float r2 = r, mu2 = mu, offset = 0.0f;
-      const bool inside = move_to_top_atmosphere_boundary(atm, r2, mu2, offset);
-      return vec4(r2, mu2, offset, inside ? 1.0f : 0.0f);
-    }
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The atmospheres the functions run with: earth alone, with a height fog (the
+// fog medium, an exponential profile of 200 m, lit by the sun and an ambient
+// radiance, from 20 m on), and with GL EXP2 fog.
+enum class Fog { kNone, kHeightFog, kGlFog };
+
+AtmosphereParams atmosphere_with(Fog fog) {
+  AtmosphereParams p = earth_preset();
+  if (fog == Fog::kHeightFog) {
+    FogParams f;
+    f.mode = FogMode::kMedium;
+    f.extinction_per_m = SpectrumSpec::constant(2e-3);
+    f.albedo = SpectrumSpec::constant(0.9);
+    f.g = 0.6;
+    f.density = DensityProfile::exponential(200.0);
+    f.ambient_radiance = SpectrumSpec::constant(0.02);
+    f.start_distance_m = 20.0;
+    f.max_opacity = 0.995;
+    p.fog = f;
+  } else if (fog == Fog::kGlFog) {
+    FogParams f;
+    f.mode = FogMode::kExp2;
+    f.density_per_m = 1e-4;
+    f.colour = {500.0, 600.0, 700.0};
+    p.fog = f;
   }
+  return p;
 }
 
 struct Inputs {
@@ -267,32 +156,30 @@ class GpuShaderFunctions : public ::testing::Test {
     ASSERT_TRUE(api.ok()) << api.message();
     gl_ = new gl::GlApi(*api);
     const gl::GlApi& gl = *gl_;
-    params_ = earth_preset();
     TransmittanceTableOptions options;
     options.width = 64;  // small and coarse on purpose: interpolation is exercised
     options.height = 16;
     Result<TransmittanceTable> built =
-        build_transmittance_table(params_, rgb_wavelengths_nm(), options);
+        build_transmittance_table(earth_preset(), rgb_wavelengths_nm(), options);
     ASSERT_TRUE(built.ok()) << built.message();
     table_ = new TransmittanceTable(std::move(built).value());
-    shader_atmosphere_ = new ShaderAtmosphere(
-        make_shader_atmosphere(params_, rgb_wavelengths_nm(), table_->width, table_->height));
-    inputs_ = new Inputs(make_inputs(params_.bottom_radius_m, params_.top_radius_m));
+    inputs_ = new Inputs(make_inputs(earth_preset().bottom_radius_m, earth_preset().top_radius_m));
 
-    const gl::ShaderSource vertex{
-        "sky.vert.glsl",
-        "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), "
-        "float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n",
-        {},
-        {}};
-    const gl::ShaderSource fragment{
-        "functions_test.frag.glsl",
-        kTestShader,
-        {},
-        {{"atmosphere_functions.glsl", embedded::kAtmosphereFunctionsGlsl}}};
-    Result<GLuint> program = gl::build_program(gl, "functions_test", vertex, fragment);
+    Result<gl::ShaderSource> vertex = gl::embedded_shader("fullscreen.vert.glsl");
+    ASSERT_TRUE(vertex.ok()) << vertex.message();
+    // One band, the RGB mode's (ATMOSPHERE_BANDS is the passes' compile-time band
+    // count), and the fog medium tested at run time, for all the atmospheres.
+    const std::vector<std::string> defines = {
+        "ATMOSPHERE_BANDS 1", "ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)"};
+    gl::ShaderSource fragment{"functions_test.frag.glsl", kTestShader, defines,
+                              gl::embedded_shader_files()};
+    fragment.includes["shader_test_functions.glsl"] =
+        read_text(std::string(ATMOSPHERE_SOURCE_DIR) + "/tests/support/shader_test_functions.glsl");
+    Result<GLuint> program = gl::build_program(gl, "functions_test", *vertex, fragment);
     ASSERT_TRUE(program.ok()) << program.message();
     program_ = *program;
+    gl.UniformBlockBinding(program_, gl.GetUniformBlockIndex(program_, "AtmosphereBlock"), 0);
+    gl.UniformBlockBinding(program_, gl.GetUniformBlockIndex(program_, "ViewBlock"), 1);
   }
 
   static void TearDownTestSuite() {
@@ -300,12 +187,31 @@ class GpuShaderFunctions : public ::testing::Test {
     if (gl_ != nullptr && program_ != 0) gl_->DeleteProgram(program_);
     delete gl_;
     delete table_;
-    delete shader_atmosphere_;
     delete inputs_;
   }
 
+  // The uniform blocks for function f and an atmosphere: band 0 is the RGB
+  // mode's, with its fog (for the one-band march, 14 to 16, its lanes apart);
+  // the view asks for 16 view and shadow intervals (16: marched shadow rays),
+  // the sun disk and the ground.
+  static sh::AtmosphereUniforms uniforms(int f, Fog fog) {
+    const sh::AtmosphereUniforms u = make_atmosphere_uniforms(
+        atmosphere_with(fog), rgb_wavelengths_nm(), spectrum_to_xyz_weights(rgb_wavelengths_nm()),
+        table_->width, table_->height);
+    return f >= 14 && f <= 16 ? sh::lane_uniforms(u) : u;
+  }
+  static sh::ViewParameters view(int f) {
+    sh::ViewParameters v{};
+    v.view_samples = 16;
+    v.shadow_samples = 16;
+    v.shadow_march = f == 16 ? 1 : 0;
+    v.sun_disk = 1;
+    v.ground = 1;
+    return v;
+  }
+
   // Runs function `f` on the GPU over all inputs.
-  static std::vector<sh::vec4> run_gpu(int f) {
+  static std::vector<sh::vec4> run_gpu(int f, Fog fog) {
     shared_context();
     const gl::GlApi& gl = *gl_;
     GLuint textures[3] = {};
@@ -328,35 +234,18 @@ class GpuShaderFunctions : public ::testing::Test {
       gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kWidth, inputs_->height, 0, GL_RGBA, GL_FLOAT,
                     i == 0 ? inputs_->a.data() : inputs_->b.data());
     }
+    GLuint buffers[2] = {};
+    gl.GenBuffers(2, buffers);
+    const sh::AtmosphereUniforms u = uniforms(f, fog);
+    const sh::ViewParameters v = view(f);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[0]);
+    gl.BufferData(GL_UNIFORM_BUFFER, sizeof u, &u, GL_STATIC_DRAW);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[1]);
+    gl.BufferData(GL_UNIFORM_BUFFER, sizeof v, &v, GL_STATIC_DRAW);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, buffers[0]);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, 1, buffers[1]);
     gl.UseProgram(program_);
-    const ShaderAtmosphere& a = *shader_atmosphere_;
-    auto loc = [&](const std::string& n) { return gl.GetUniformLocation(program_, n.c_str()); };
-    gl.Uniform1f(loc("u_atmosphere.bottom_radius"), a.bottom_radius);
-    gl.Uniform1f(loc("u_atmosphere.top_radius"), a.top_radius);
-    const std::pair<const char*, const ShaderDensityProfile*> profiles[] = {
-        {"rayleigh_density", &a.rayleigh_density},
-        {"mie_density", &a.mie_density},
-        {"ozone_density", &a.ozone_density}};
-    for (const auto& [name, p] : profiles) {
-      const std::string base = std::string("u_atmosphere.") + name + ".";
-      gl.Uniform1i(loc(base + "type"), p->type);
-      gl.Uniform1f(loc(base + "scale_height"), p->scale_height);
-      gl.Uniform1f(loc(base + "center"), p->center);
-      gl.Uniform1f(loc(base + "half_width"), p->half_width);
-    }
-    gl.Uniform1i(loc("u_atmosphere.mie_phase_model"), a.mie_phase_model);
-    gl.Uniform1f(loc("u_atmosphere.mie_g"), a.mie_g);
-    gl.Uniform1f(loc("u_atmosphere.sun_angular_radius"), a.sun_angular_radius);
-    gl.Uniform1i(loc("u_atmosphere.transmittance_width"), a.transmittance_width);
-    gl.Uniform1i(loc("u_atmosphere.transmittance_height"), a.transmittance_height);
-    const ShaderBand& b = a.bands[0];
-    const std::pair<const char*, glm::vec4> band[] = {
-        {"rayleigh_scattering", b.rayleigh_scattering}, {"mie_scattering", b.mie_scattering},
-        {"mie_extinction", b.mie_extinction},           {"ozone_absorption", b.ozone_absorption},
-        {"solar_irradiance", b.solar_irradiance},       {"ground_albedo", b.ground_albedo}};
-    for (const auto& [name, v] : band) {
-      gl.Uniform4f(loc(std::string("u_band.") + name), v.x, v.y, v.z, v.w);
-    }
+    auto loc = [&](const char* n) { return gl.GetUniformLocation(program_, n); };
     gl.Uniform1i(loc("u_transmittance"), 0);
     gl.Uniform1i(loc("u_inputs"), 1);
     gl.Uniform1i(loc("u_inputs2"), 2);
@@ -375,6 +264,10 @@ class GpuShaderFunctions : public ::testing::Test {
     gl.BindVertexArray(0);
     gl.DeleteVertexArrays(1, &vao);
     gl.DeleteTextures(3, textures);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, 0);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, 1, 0);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, 0);
+    gl.DeleteBuffers(2, buffers);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.UseProgram(0);
     EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
@@ -383,16 +276,16 @@ class GpuShaderFunctions : public ::testing::Test {
     // Image rows run from the top; inputs row 0 is the texture's bottom row.
     for (int y = inputs_->height - 1; y >= 0; --y) {
       for (int x = 0; x < kWidth; ++x) {
-        const glm::vec4 v = image->at(x, y);
-        out.emplace_back(v.x, v.y, v.z, v.w);
+        const glm::vec4 value = image->at(x, y);
+        out.emplace_back(value.x, value.y, value.z, value.w);
       }
     }
     return out;
   }
 
-  static std::vector<sh::vec4> run_cpu(int f) {
-    const sh::AtmosphereParameters atm = sh::to_shader(*shader_atmosphere_);
-    const sh::AtmosphereBand band = sh::to_shader(shader_atmosphere_->bands[0]);
+  static std::vector<sh::vec4> run_cpu(int f, Fog fog) {
+    const sh::AtmosphereUniforms u = uniforms(f, fog);
+    const sh::ViewParameters v = view(f);
     sh::sampler2DArray tex;
     tex.data = table_->data.data();
     tex.width = table_->width;
@@ -402,16 +295,17 @@ class GpuShaderFunctions : public ::testing::Test {
     for (size_t i = 0; i < inputs_->a.size(); i += 4) {
       const float* a = &inputs_->a[i];
       const float* b = &inputs_->b[i];
-      out.push_back(evaluate_cpu(f, atm, band, tex, sh::vec4(a[0], a[1], a[2], a[3]),
-                                 sh::vec4(b[0], b[1], b[2], b[3])));
+      out.push_back(sh::evaluate_test_function(u, v, f, tex, sh::vec4(a[0], a[1], a[2], a[3]),
+                                               sh::vec4(b[0], b[1], b[2], b[3])));
     }
     return out;
   }
 
-  // Compares channel `c` of function `f`: |gpu - cpu| <= rel * |cpu| + abs.
-  static void expect_agree(int f, const char* name, double rel, const double abs_tol[4]) {
-    const std::vector<sh::vec4> gpu = run_gpu(f);
-    const std::vector<sh::vec4> cpu = run_cpu(f);
+  // Compares each channel of function `f`: |gpu - cpu| <= rel * |cpu| + abs.
+  static void expect_agree(int f, const char* name, double rel, const double abs_tol[4],
+                           Fog fog = Fog::kNone) {
+    const std::vector<sh::vec4> gpu = run_gpu(f, fog);
+    const std::vector<sh::vec4> cpu = run_cpu(f, fog);
     ASSERT_EQ(gpu.size(), cpu.size());
     double worst_rel[4] = {};
     int failures = 0;
@@ -421,31 +315,28 @@ class GpuShaderFunctions : public ::testing::Test {
         const double e = cpu[i][c];
         const double diff = std::abs(g - e);
         ASSERT_TRUE(std::isfinite(g)) << name << " input " << i << " channel " << c;
+        ASSERT_TRUE(std::isfinite(e)) << name << " input " << i << " channel " << c;
         worst_rel[c] = std::max(worst_rel[c], diff / (std::abs(e) + abs_tol[c] / rel));
         if (diff > rel * std::abs(e) + abs_tol[c] && ++failures <= 5) {
           ADD_FAILURE() << name << " input " << i << " (r " << inputs_->a[4 * i] << ", mu "
                         << inputs_->a[4 * i + 1] << ", mu_s " << inputs_->a[4 * i + 2] << ", nu "
-                        << inputs_->a[4 * i + 3] << ") channel " << c << ": gpu " << g << " cpu "
-                        << e;
+                        << inputs_->a[4 * i + 3] << ", d " << inputs_->b[4 * i] << ") channel "
+                        << c << ": gpu " << g << " cpu " << e;
         }
       }
     }
-    std::printf("%-34s worst |gpu-cpu| / (|cpu| + abs/rel): %.2e %.2e %.2e %.2e (bound %.1e)\n",
+    std::printf("%-40s worst |gpu-cpu| / (|cpu| + abs/rel): %.2e %.2e %.2e %.2e (bound %.1e)\n",
                 name, worst_rel[0], worst_rel[1], worst_rel[2], worst_rel[3], rel);
   }
 
   static gl::GlApi* gl_;
-  static AtmosphereParams params_;
   static TransmittanceTable* table_;
-  static ShaderAtmosphere* shader_atmosphere_;
   static Inputs* inputs_;
   static GLuint program_;
 };
 
 gl::GlApi* GpuShaderFunctions::gl_ = nullptr;
-AtmosphereParams GpuShaderFunctions::params_;
 TransmittanceTable* GpuShaderFunctions::table_ = nullptr;
-ShaderAtmosphere* GpuShaderFunctions::shader_atmosphere_ = nullptr;
 Inputs* GpuShaderFunctions::inputs_ = nullptr;
 GLuint GpuShaderFunctions::program_ = 0;
 
@@ -515,20 +406,60 @@ TEST_F(GpuShaderFunctions, SingleScatteringAndGroundAndSun) {
   expect_agree(11, "sun disk radiance", 2e-5, tiny);
 }
 
-// The one-march single scattering of the sky pass (8 segments of 2 intervals,
-// Simpson's rule): as compute_single_scattering above, the sun's visible fraction
-// near the planet's shadow dominates (2e-3; measured worst 7e-4); the view
-// transmittance is a sum of 17 rounded column steps times coefficients,
-// exponentiated (tau up to ~40 at the horizon: 40 * 64 kEps relative to T). With
-// the shadow march: a sum of quadratures. The node distances: lengths from a few
-// roundings of lengths.
-TEST_F(GpuShaderFunctions, SingleScatteringMarchedForAllBands) {
+// The view march for one band (8 segments of 2 intervals, Simpson's rule): as
+// compute_single_scattering above, the sun's visible fraction near the planet's
+// shadow dominates (2e-3; measured worst 7e-4); the view transmittance is a sum
+// of 17 rounded column steps times coefficients, exponentiated (tau up to ~40 at
+// the horizon: 40 * 64 kEps relative to T). With the shadow march: a sum of
+// quadratures. The node distances: lengths from a few roundings of lengths.
+TEST_F(GpuShaderFunctions, ViewMarchForOneBand) {
   const double tiny[4] = {1e-9, 1e-9, 1e-9, 0.0};
   expect_agree(14, "marched single scattering", 2e-3, tiny);
   expect_agree(15, "marched view transmittance", 1e-4, tiny);
   expect_agree(16, "marched, shadow march", 1e-4, tiny);
   const double length_tol[4] = {kLength, kLength, kLength, kLength};
   expect_agree(17, "march node distances", 64 * kEps, length_tol);
+}
+
+// With the height fog: the fog's columns are closed forms whose largest rounding
+// is that of exp(-h / H)'s argument, amplified by h / H (up to 6e4 m / 200 m =
+// 300: 300 kEps = 2e-5 relative, times 4 for erfcx's ~20 roundings: 1e-4); the
+// marched radiance adds that to the sun fraction's 2e-3 above, the transmittance
+// to its 1e-4.
+constexpr double kFogColumn = 1e-4;
+TEST_F(GpuShaderFunctions, ViewMarchThroughHeightFog) {
+  const double tiny[4] = {1e-9, 1e-9, 1e-9, 0.0};
+  expect_agree(14, "fog: marched single scattering", 2e-3 + kFogColumn, tiny, Fog::kHeightFog);
+  expect_agree(15, "fog: marched view transmittance", 1e-4 + kFogColumn, tiny, Fog::kHeightFog);
+  expect_agree(16, "fog: marched, shadow march", 1e-4 + kFogColumn, tiny, Fog::kHeightFog);
+}
+
+// The fog functions: the GL factor (EXP2 and, for the medium, 1) to 1e-6
+// absolute, as the issue asks; the closed-form columns to kFogColumn (above,
+// plus 1 mm absolute); erfcx, a polynomial and one exp: 16 kEps. The fitted
+// weights: a polynomial or a few exps, 64 kEps.
+TEST_F(GpuShaderFunctions, FogFunctions) {
+  const double factor_tol[4] = {1e-6, 1e-3, 1e-3, 0.0};
+  expect_agree(18, "gl fog factor (exp2)", 16 * kEps, factor_tol, Fog::kGlFog);
+  expect_agree(18, "fog columns (height fog)", kFogColumn, factor_tol, Fog::kHeightFog);
+  const double weights_tol[4] = {0.0, 0.0, 0.0, 0.0};
+  expect_agree(19, "fitted trapezoid weights", 64 * kEps, weights_tol);
+}
+
+// Whole view rays, as the passes run them (view_ray.glsl): the sky (march,
+// ground, sun disk) and the aerial perspective in front of a point at distance d,
+// bounded like the march they are made of, with and without fog. Values are in
+// cd m^-2 (up to ~1e9 for the sun disk): the absolute floor is 1e-6 of a daylight
+// sky's 1e4.
+TEST_F(GpuShaderFunctions, WholeViewRays) {
+  const double floor[4] = {1e-2, 1e-2, 1e-2, 0.0};
+  const double unit[4] = {1e-6, 1e-6, 1e-6, 0.0};
+  for (Fog fog : {Fog::kNone, Fog::kHeightFog, Fog::kGlFog}) {
+    const double rel = fog == Fog::kHeightFog ? 2e-3 + kFogColumn : 2e-3;
+    expect_agree(20, "sky radiance", rel, floor, fog);
+    expect_agree(21, "aerial perspective inscatter", rel, floor, fog);
+    expect_agree(22, "aerial perspective transmittance", rel, unit, fog);
+  }
 }
 
 TEST_F(GpuShaderFunctions, MoveToTopBoundary) {

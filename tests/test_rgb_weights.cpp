@@ -28,7 +28,7 @@
 #include "atmosphere/params.h"
 #include "atmosphere/reference.h"
 #include "atmosphere/rgb_weights.h"
-#include "atmosphere/shader_atmosphere.h"
+#include "atmosphere/renderer.h"
 #include "atmosphere/spectrum.h"
 #include "atmosphere/units.h"
 

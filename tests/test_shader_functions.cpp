@@ -11,15 +11,16 @@
 #include <random>
 #include <vector>
 
+#include "atmosphere/colour.h"
 #include "atmosphere/geometry.h"
 #include "atmosphere/optical_depth.h"
 #include "atmosphere/params.h"
 #include "atmosphere/phase.h"
 #include "atmosphere/profile.h"
-#include "atmosphere/shader_atmosphere.h"
-#include "atmosphere/transmittance_table.h"
+#include "atmosphere/renderer.h"
+#include "transmittance_table.h"
 #include "atmosphere/units.h"
-#include "shader_functions.h"
+#include "support/shader_test_functions.h"
 
 namespace atmosphere {
 namespace {
@@ -31,7 +32,7 @@ constexpr double kBottom = 6360e3;
 constexpr double kTop = 6420e3;
 
 sh::AtmosphereParameters earth(int width = 512, int height = 128) {
-  return sh::to_shader(make_shader_atmosphere(earth_preset(), rgb_wavelengths_nm(), width, height));
+  return make_atmosphere_parameters(earth_preset(), 1, width, height);
 }
 
 // Radii from the ground to the top, including the float neighbours of the ground.
@@ -392,20 +393,30 @@ TEST(ShaderFunctions, ColumnDensityMatchesDoublePrecisionQuadrature) {
 
 // The table lookups and the single-scattering march on a real table.
 struct TableFixture {
-  ShaderAtmosphere shader_atmosphere;
+  sh::AtmosphereUniforms uniforms;
   sh::AtmosphereParameters atmosphere;
   sh::AtmosphereBand band;
   TransmittanceTable table;
   sh::sampler2DArray sampler;
   TableFixture() {
     table = build_transmittance_table(earth_preset(), rgb_wavelengths_nm()).value();
-    shader_atmosphere =
-        make_shader_atmosphere(earth_preset(), rgb_wavelengths_nm(), table.width, table.height);
-    atmosphere = sh::to_shader(shader_atmosphere);
-    band = sh::to_shader(shader_atmosphere.bands[0]);
+    uniforms =
+        make_atmosphere_uniforms(earth_preset(), rgb_wavelengths_nm(),
+                                 spectrum_to_xyz_weights(rgb_wavelengths_nm()), table.width,
+                                 table.height);
+    atmosphere = uniforms.atmosphere;
+    band = uniforms.bands[0];
     sampler = {table.data.data(), table.width, table.height, table.layers};
   }
 };
+
+// A view block with `view_samples` intervals along each view ray.
+sh::ViewParameters march_view(int view_samples) {
+  sh::ViewParameters v{};
+  v.view_samples = view_samples;
+  v.shadow_samples = 16;
+  return v;
+}
 
 TEST(ShaderFunctions, TransmittanceIsMultiplicativeAlongARay) {
   const TableFixture f;
@@ -499,8 +510,9 @@ TEST(ShaderFunctions, MarchedSingleScatteringMatchesTheDirectForm) {
       sh::vec4 rd, md, lm, tm;
       sh::compute_single_scattering(f.atmosphere, f.band, f.sampler, 0, ray.r, ray.mu, mu_s, nu,
                                     length, 1024, false, 0, rd, md);
-      sh::compute_single_scattering_marched(f.atmosphere, f.band, f.sampler, 0, ray.r, ray.mu, mu_s,
-                                            nu, length, 8, 4, false, 0, lm, tm);
+      sh::compute_single_scattering_marched(sh::lane_uniforms(f.uniforms), march_view(32),
+                                            f.sampler, ray.r, ray.r - bottom, ray.mu, mu_s, nu,
+                                            length, lm, tm);
       const sh::vec4 ld = rd + md;
       const ColumnDensity exact = column_density_to_boundary(earth_preset(), ray.r, ray.mu, 8192);
       for (int c = 0; c < 3; ++c) {

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "atmosphere/params.h"
-#include "atmosphere/shader_atmosphere.h"
-#include "atmosphere/transmittance_table.h"
+#include "atmosphere/renderer.h"
+#include "transmittance_table.h"
 #include "support/transmittance_error.h"
 
 namespace atmosphere {

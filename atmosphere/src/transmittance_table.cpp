@@ -1,4 +1,4 @@
-#include "atmosphere/transmittance_table.h"
+#include "transmittance_table.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +9,7 @@
 
 #include "atmosphere/spectrum.h"
 #include "shader_functions.h"
+#include "shader_uniforms.h"
 
 namespace atmosphere {
 namespace {
@@ -88,19 +89,17 @@ Result<TransmittanceTable> build_transmittance_table(const AtmosphereParams& par
     return Error{s.message()};
   }
   const auto start = std::chrono::steady_clock::now();
-  const ShaderAtmosphere sa =
-      make_shader_atmosphere(params, wavelengths_nm, options.width, options.height);
-  const shader::AtmosphereParameters atmosphere = shader::to_shader(sa);
-  std::vector<shader::AtmosphereBand> bands;
-  for (const ShaderBand& b : sa.bands) bands.push_back(shader::to_shader(b));
+  const std::vector<shader::AtmosphereBand> bands = make_atmosphere_bands(params, wavelengths_nm);
+  const shader::AtmosphereParameters atmosphere = make_atmosphere_parameters(
+      params, static_cast<int>(bands.size()), options.width, options.height);
 
   TransmittanceTable table;
   table.width = options.width;
   table.height = options.height;
   table.layers = static_cast<int>(bands.size());
   table.wavelengths_nm = wavelengths_nm;
-  table.bottom_radius_m = sa.bottom_radius;
-  table.top_radius_m = sa.top_radius;
+  table.bottom_radius_m = atmosphere.bottom_radius;
+  table.top_radius_m = atmosphere.top_radius;
   const std::size_t layer_floats =
       static_cast<std::size_t>(table.width) * static_cast<std::size_t>(table.height) * 4;
   table.data.assign(layer_floats * bands.size(), 0.0f);
@@ -162,16 +161,17 @@ Result<TransmittanceTableCache::Lookup> TransmittanceTableCache::get(
   // precision give the same table, and are not a change.
   std::vector<double> key;
   if (validate(params).ok()) {
-    const ShaderAtmosphere sa =
-        make_shader_atmosphere(params, wavelengths_nm, options.width, options.height);
-    key = {sa.bottom_radius, sa.top_radius, static_cast<double>(options.width),
+    const std::vector<shader::AtmosphereBand> bands =
+        make_atmosphere_bands(params, wavelengths_nm);
+    const shader::AtmosphereParameters a = make_atmosphere_parameters(
+        params, static_cast<int>(bands.size()), options.width, options.height);
+    key = {a.bottom_radius, a.top_radius, static_cast<double>(options.width),
            static_cast<double>(options.height), static_cast<double>(options.samples)};
-    for (const ShaderDensityProfile* p :
-         {&sa.rayleigh_density, &sa.mie_density, &sa.ozone_density}) {
+    for (const shader::DensityProfile* p : {&a.rayleigh_density, &a.mie_density, &a.ozone_density}) {
       key.insert(key.end(),
                  {static_cast<double>(p->type), p->scale_height, p->center, p->half_width});
     }
-    for (const ShaderBand& b : sa.bands) {
+    for (const shader::AtmosphereBand& b : bands) {
       for (int c = 0; c < 4; ++c) {
         key.insert(key.end(),
                    {b.rayleigh_scattering[c], b.mie_extinction[c], b.ozone_absorption[c]});

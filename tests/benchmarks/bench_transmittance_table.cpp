@@ -11,9 +11,10 @@
 #include <vector>
 
 #include "atmosphere/params.h"
-#include "atmosphere/shader_atmosphere.h"
+#include "shader_uniforms.h"
+#include "atmosphere/renderer.h"
 #include "atmosphere/spectrum.h"
-#include "atmosphere/transmittance_table.h"
+#include "transmittance_table.h"
 #include "support/transmittance_error.h"
 
 namespace {

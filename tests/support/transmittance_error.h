@@ -12,7 +12,7 @@
 
 #include "atmosphere/geometry.h"
 #include "atmosphere/optical_depth.h"
-#include "atmosphere/transmittance_table.h"
+#include "transmittance_table.h"
 
 namespace atmosphere::testing {
 

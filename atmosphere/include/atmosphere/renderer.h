@@ -1,18 +1,19 @@
-// The GPU sky renderer: single scattering along every view ray in a GLSL 3.30
-// core fragment shader, with the sun's transmittance looked up in a precomputed
-// transmittance table (or marched, for comparison), the planet's shadow, the
-// ground and the sun disk, drawn as a full-screen pass into the caller's
-// framebuffer.
+// The GPU renderer: the sky (single scattering along every view ray, with the
+// sun's transmittance looked up in a precomputed transmittance table or
+// marched, the planet's shadow, the ground and the sun disk) and, over an
+// engine's scene, the aerial perspective and fog between the camera and every
+// pixel of its depth buffer. Both are full-screen passes into the caller's
+// framebuffer, in the caller's GL context, through the caller's GL loader.
 //
 // Integration (see also atmosphere/headless.h for an offscreen context):
 //
 //   auto renderer = atmosphere::SkyRenderer::create(
 //       [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
 //   if (!renderer) { log(renderer.message()); ... }
-//   renderer->set_atmosphere(atmosphere::earth_preset());
-//   renderer->set_colour(atmosphere::ColourSettings::spectral(24));
-//   ...every frame, with the renderer's context current:
-//   renderer->draw(view, {framebuffer, {0, 0, width, height}}, options);
+//   renderer->set_atmosphere(params);  // AtmosphereParams, with its fog section if any
+//   ...every frame, with the renderer's context current, after the opaque pass:
+//   renderer->draw(scene_view, {framebuffer, viewport});           // the sky, at the far plane
+//   renderer->composite(scene_view, {colour_only_framebuffer, viewport, depth_texture});
 //
 // Context. The renderer belongs to the GL context (or share group) that was
 // current when it was created; every call, and its destructor, must be made with
@@ -20,48 +21,60 @@
 // or in two, are independent.
 //
 // Work skipped. The transmittance table is built on the CPU (from the shared
-// GLSL/C++ maths) and uploaded only when the atmosphere or the wavelengths change;
-// the shader program is rebuilt only when the number of wavelength bands
-// changes. last_report() says what the last call rebuilt and what it skipped.
+// GLSL/C++ maths) and uploaded only when the parameters it depends on or the
+// wavelengths change (a fog or a colour change does not rebuild it); the
+// atmosphere's uniform buffer is re-sent only when the atmosphere, its fog or
+// the colour change; the programs are built once. last_report() says what the
+// last call rebuilt and what it skipped.
 //
-// GL state. draw() and prepare() change, and restore before returning, exactly
-// this state:
-//   - the current program (glUseProgram) and vertex array binding;
-//   - GL_ARRAY_BUFFER and GL_PIXEL_UNPACK_BUFFER bindings;
-//   - the draw and read framebuffer bindings, and the viewport;
-//   - the active texture unit; on the renderer's unit (RendererOptions::
-//     texture_unit): the GL_TEXTURE_2D_ARRAY binding and the sampler binding;
-//   - the pixel unpack parameters (GL_UNPACK_ALIGNMENT, _ROW_LENGTH,
-//     _IMAGE_HEIGHT, _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES, _SWAP_BYTES,
-//     _LSB_FIRST);
-//   - the colour write mask and the polygon mode;
-//   - the enables GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
-//     GL_STENCIL_TEST, GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD,
-//     GL_SAMPLE_ALPHA_TO_COVERAGE, GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all are
-//     disabled while the sky is drawn, so the values written are exactly those
-//     the output mode defines).
-// It writes the colour buffers of the caller's framebuffer (the caller's draw
-// buffers) inside the viewport, and nothing else: no depth or stencil writes.
+// GL state. Each call changes, and restores before it returns, exactly the
+// state listed for the passes it runs (and nothing else); T is
+// RendererOptions::texture_unit and B RendererOptions::uniform_buffer_binding.
+//  - Table upload (prepare(), draw(), composite(), when the table is rebuilt):
+//    the active texture unit and unit T's GL_TEXTURE_2D_ARRAY binding; the pixel
+//    unpack parameters (GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _IMAGE_HEIGHT,
+//    _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES, _SWAP_BYTES, _LSB_FIRST) and the
+//    GL_PIXEL_UNPACK_BUFFER binding.
+//  - Uniform upload (every draw() and composite(); prepare() after a change):
+//    the generic GL_UNIFORM_BUFFER binding and the indexed GL_UNIFORM_BUFFER
+//    bindings B and B + 1 (buffer, offset and size).
+//  - Sky pass (draw()): the current program and vertex array binding,
+//    GL_ARRAY_BUFFER; the draw and read framebuffer bindings and the viewport;
+//    the active texture unit, unit T's GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY and
+//    sampler bindings; uniform bindings B, B + 1; the enables GL_BLEND,
+//    GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+//    GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE,
+//    GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all disabled while the sky is drawn, so
+//    the values written are exactly those the output mode defines, except
+//    GL_DEPTH_TEST for a SceneView), the colour write mask, the polygon mode, and
+//    glDepthFunc / glDepthMask. With a SceneView the sky is drawn at the far
+//    plane with the depth test on (GL_LEQUAL, or GL_GEQUAL for reversed Z) and
+//    depth writes off: where the framebuffer's depth buffer holds geometry, the
+//    sky is not drawn (and costs nothing); a framebuffer without a depth buffer
+//    gets the sky everywhere.
+//  - Composite pass (composite()): as the sky pass, plus unit T + 1's
+//    GL_TEXTURE_2D and sampler bindings (the scene texture, read with its own
+//    sampler: the caller's texture parameters are untouched), and the blend
+//    functions and equations (glBlendFuncSeparate / glBlendEquationSeparate).
+//    GL_BLEND is enabled with dual-source blending and GL_DEPTH_TEST disabled.
+// A draw writes the colour buffer of the caller's framebuffer (its draw buffer
+// 0) inside the viewport, and nothing else: no depth or stencil writes.
 // glGetError is consulted (and so drained) only where the renderer uploads a
 // texture.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "atmosphere/camera.h"
 #include "atmosphere/colour.h"
+#include "atmosphere/gl_loader.h"
 #include "atmosphere/params.h"
 #include "atmosphere/result.h"
+#include "atmosphere/scene_view.h"
 
 namespace atmosphere {
-
-// A getProcAddress-style loader: the address of a GL entry point by name
-// ("glDrawArrays"), or null. Wrap the one of your window system, e.g.
-//   [](const char* n) { return reinterpret_cast<void*>(glfwGetProcAddress(n)); }
-using GlProcLoader = std::function<void*(const char* name)>;
 
 enum class ColourMode {
   kRgb,       // the fast path: 3 wavelengths (680, 550, 440 nm), one band
@@ -92,6 +105,9 @@ struct ColourSettings {
   static constexpr int kMaxWavelengths = 64;
 };
 
+// The RGB mode's wavelengths, nm: red, green, blue (680, 550, 440).
+std::vector<double> rgb_wavelengths_nm();
+
 // Where draw() writes: a framebuffer object name of the caller (0: the default
 // framebuffer) and the viewport in it, in pixels from its bottom-left corner. The
 // camera's image (Camera::width x height) is stretched over the viewport, so
@@ -105,6 +121,31 @@ struct Viewport {
 struct DrawTarget {
   unsigned framebuffer = 0;
   Viewport viewport;
+};
+
+// What composite() reads the scene's geometry from: a GL_TEXTURE_2D of the
+// framebuffer's size, read with texelFetch at each pixel's window position.
+enum class SceneDepth {
+  // The engine's depth buffer (any depth format), decoded with the SceneView's
+  // projection and depth convention. Pixels at the far plane are the sky.
+  kDepthTexture,
+  // Distances in metres along each pixel's view ray (a float red channel, e.g.
+  // GL_R32F); pixels with a value <= 0 or infinity are the sky. The only form a
+  // SkyView camera (fisheye, equirect) can be composited with.
+  kDistanceTexture,
+};
+
+// Where composite() writes and what it reads. The scene texture must not be
+// attached to `framebuffer` (sampling an attached texture is a feedback loop,
+// undefined in OpenGL): composite into a framebuffer that has only the scene's
+// colour attached, with one draw buffer (dual-source blending writes one). The
+// colour must be linear radiance, cd m^-2 (the renderer's output unit), for
+// the result to be physically right.
+struct CompositeTarget {
+  unsigned framebuffer = 0;
+  Viewport viewport;
+  unsigned scene_texture = 0;
+  SceneDepth scene = SceneDepth::kDepthTexture;
 };
 
 enum class OutputMode {
@@ -139,9 +180,21 @@ struct DrawOptions {
   bool ground = true;
 };
 
+// The quadrature of the composite's march from the camera to each scene point.
+struct CompositeOptions {
+  ShadowMode shadow = ShadowMode::kTransmittanceTable;
+  // Intervals along each view ray, [1, 1024], placed as DrawOptions::view_samples.
+  int view_samples = 32;
+  int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
+};
+
 struct RendererOptions {
-  // The texture unit (0-based) the renderer binds its table on while drawing.
+  // The texture units (0-based) the renderer binds its table on (texture_unit)
+  // and the composite's scene texture on (texture_unit + 1) while drawing.
   int texture_unit = 0;
+  // The uniform buffer binding points the renderer binds its atmosphere and
+  // view blocks to (this and the next).
+  int uniform_buffer_binding = 0;
   // Transmittance table size (texels along mu and along r); 0: the table's
   // default.
   int table_mu_size = 0;
@@ -151,11 +204,12 @@ struct RendererOptions {
 // What the last set_*(), prepare() or draw() call rebuilt and what it skipped.
 struct RenderReport {
   bool params_changed = false;     // set_atmosphere/set_colour saw a change
-  bool program_built = false;      // the sky program was (re)compiled and linked
+  bool program_built = false;      // a pass's program was compiled and linked
   bool table_built = false;        // the transmittance table was rebuilt on the CPU
   bool table_uploaded = false;     // ... and uploaded to the GPU
-  bool uniforms_uploaded = false;  // atmosphere uniforms re-sent to the program
+  bool uniforms_uploaded = false;  // the atmosphere's uniform buffer was re-sent
   bool drawn = false;              // the sky pass ran
+  bool composited = false;         // the composite pass ran
   double table_build_ms = 0.0;     // CPU time of the last table build
   double table_upload_ms = 0.0;
   int table_mu_size = 0;
@@ -163,7 +217,7 @@ struct RenderReport {
   int bands = 0;  // texture layers (4 wavelengths each)
   int wavelengths = 0;
   // One line, e.g. "table: skipped (unchanged); program: skipped; uniforms:
-  // skipped; sky pass: drawn".
+  // skipped; sky pass: drawn; composite: not drawn".
   std::string summary() const;
 };
 
@@ -192,6 +246,21 @@ class SkyRenderer {
   // from view.camera; its width and height define the image that is stretched
   // over target.viewport.
   Status draw(const SkyView& view, const DrawTarget& target, const DrawOptions& options = {});
+  // Draws the sky for an engine's view into `target`, at the far plane: over
+  // the whole viewport, but where the framebuffer's depth buffer holds geometry
+  // (see "GL state" above).
+  Status draw(const SceneView& view, const DrawTarget& target, const DrawOptions& options = {});
+
+  // Applies the aerial perspective and fog between the camera and every scene
+  // point of `target.scene_texture` to the colour in `target.framebuffer`:
+  // C <- T C + S (atmosphere and medium fog integrated together), then the GL
+  // fog modes f C + (1 - f) C_fog (fog.h). Sky pixels are left untouched.
+  Status composite(const SceneView& view, const CompositeTarget& target,
+                   const CompositeOptions& options = {});
+  // The same for a SkyView camera, from a distance texture (SceneDepth::
+  // kDistanceTexture; its eye-plane fog depth is along camera_forward()).
+  Status composite(const SkyView& view, const CompositeTarget& target,
+                   const CompositeOptions& options = {});
 
   const RenderReport& last_report() const;
   const AtmosphereParams& atmosphere() const;

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "gl/gl_api.h"
+#include "gl/core/gl_api.h"
 
 namespace atmosphere {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "atmosphere/result.h"
-#include "gl/gl_api.h"
+#include "gl/core/gl_api.h"
 
 namespace atmosphere::gl {
 
@@ -15,9 +15,11 @@ namespace atmosphere::gl {
 // `defines` ("NAME VALUE") are inserted right after that line; a line of the form
 //   #include "file.glsl"
 // is replaced by the text of that file from `includes` (GLSL has no #include of
-// its own). `#line` directives keep the compiler's line numbers pointing into the
-// original files: source string 0 is the shader itself, 1, 2, ... the included
-// files in order (the legend lists them, and is appended to every error).
+// its own), recursively, each file once (a repeated include becomes an empty
+// line; the files' include guards would skip it anyway). `#line` directives keep
+// the compiler's line numbers pointing into the original files: source string 0
+// is the shader itself, 1, 2, ... the included files in the order they are first
+// included (the legend lists them, and is appended to every error).
 struct ShaderSource {
   std::string name;  // e.g. "sky.frag.glsl"
   std::string text;

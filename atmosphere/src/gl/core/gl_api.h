@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "atmosphere/renderer.h"
+#include "atmosphere/gl_loader.h"
 #include "atmosphere/result.h"
 
 namespace atmosphere::gl {
@@ -93,7 +93,23 @@ typedef void(APIENTRYP GlDrawArraysProc)(GLenum mode, GLint first, GLsizei count
   X(PFNGLDELETEQUERIESPROC, DeleteQueries)                   \
   X(PFNGLBEGINQUERYPROC, BeginQuery)                         \
   X(PFNGLENDQUERYPROC, EndQuery)                             \
-  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)       \
+  X(PFNGLBUFFERDATAPROC, BufferData)                         \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                   \
+  X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                 \
+  X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)               \
+  X(PFNGLGETINTEGER64I_VPROC, GetInteger64i_v)               \
+  X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)     \
+  X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)       \
+  X(PFNGLGETACTIVEUNIFORMBLOCKIVPROC, GetActiveUniformBlockiv) \
+  X(PFNGLGETUNIFORMINDICESPROC, GetUniformIndices)           \
+  X(PFNGLGETACTIVEUNIFORMSIVPROC, GetActiveUniformsiv)       \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)           \
+  X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)   \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                           \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                           \
+  X(PFNGLSAMPLERPARAMETERFPROC, SamplerParameterf)           \
+  X(PFNGLTEXSUBIMAGE3DPROC, TexSubImage3D)
 
 // One renderer's table of GL entry points. Function pointers are valid for the
 // context (or share group) that was current when the table was loaded.

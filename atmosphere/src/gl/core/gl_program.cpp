@@ -1,5 +1,6 @@
-#include "gl/gl_program.h"
+#include "gl/core/gl_program.h"
 
+#include <set>
 #include <sstream>
 
 namespace atmosphere::gl {
@@ -35,52 +36,90 @@ bool parse_include(const std::string& line, std::string* name) {
 
 }  // namespace
 
+namespace {
+
+// Appends the lines of `text` (source string `index`, whose first line is line
+// `first_line` of its file) to `stream`, splicing in its includes. An included
+// file may not have a #version line.
+Status splice_includes(const ShaderSource& source, const std::string& file, const std::string& text,
+                       int index, int first_line, std::set<std::string>& included,
+                       AssembledShader& out, std::ostringstream& stream) {
+  std::istringstream in(text);
+  std::string line;
+  int line_number = first_line - 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::string name;
+    if (!parse_include(line, &name)) {
+      const size_t p = line.find_first_not_of(" \t");
+      if (p != std::string::npos && line.compare(p, 8, "#version") == 0) {
+        return Error{"atmosphere: shader " + source.name + ": included file " + file + " line " +
+                     std::to_string(line_number) + " has a #version line"};
+      }
+      stream << line << "\n";
+      continue;
+    }
+    const auto it = source.includes.find(name);
+    if (it == source.includes.end()) {
+      return Error{"atmosphere: shader " + source.name + ": " + file + " line " +
+                   std::to_string(line_number) + " includes unknown file \"" + name + "\""};
+    }
+    if (!included.insert(name).second) {
+      stream << "\n";  // already spliced in
+      continue;
+    }
+    const int child = static_cast<int>(out.legend.size());
+    out.legend.push_back(name);
+    stream << "#line 1 " << child << "\n";
+    if (Status s = splice_includes(source, name, it->second, child, 1, included, out, stream); !s) {
+      return s;
+    }
+    stream << "\n#line " << line_number + 1 << " " << index << "\n";
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<AssembledShader> assemble_shader(const ShaderSource& source) {
   AssembledShader out;
   out.name = source.name;
   out.legend.push_back(source.name);
+  // The #version line (after blank lines and comments) comes first, then the
+  // defines; the rest is spliced.
   std::istringstream in(source.text);
+  std::ostringstream head;
   std::string line;
   int line_number = 0;
-  std::ostringstream text;
   bool have_version = false;
-  while (std::getline(in, line)) {
+  while (!have_version && std::getline(in, line)) {
     ++line_number;
-    if (!have_version) {
-      size_t p = line.find_first_not_of(" \t\r");
-      if (p == std::string::npos || line.compare(p, 2, "//") == 0) {
-        text << "\n";
-        continue;
-      }
-      if (line.compare(p, 8, "#version") != 0) {
-        return Error{"atmosphere: shader " + source.name +
-                     " must begin with a #version line (found \"" + line + "\")"};
-      }
-      have_version = true;
-      text << line << "\n";
-      for (const std::string& define : source.defines) text << "#define " << define << "\n";
-      text << "#line " << line_number + 1 << " 0\n";
+    const size_t p = line.find_first_not_of(" \t\r");
+    if (p == std::string::npos || line.compare(p, 2, "//") == 0) {
+      head << "\n";
       continue;
     }
-    std::string name;
-    if (parse_include(line, &name)) {
-      auto it = source.includes.find(name);
-      if (it == source.includes.end()) {
-        return Error{"atmosphere: shader " + source.name + " line " + std::to_string(line_number) +
-                     " includes unknown file \"" + name + "\""};
-      }
-      const int index = static_cast<int>(out.legend.size());
-      out.legend.push_back(name);
-      text << "#line 1 " << index << "\n" << it->second << "\n";
-      text << "#line " << line_number + 1 << " 0\n";
-      continue;
+    if (line.compare(p, 8, "#version") != 0) {
+      return Error{"atmosphere: shader " + source.name +
+                   " must begin with a #version line (found \"" + line + "\")"};
     }
-    text << line << "\n";
+    have_version = true;
+    head << line << "\n";
+    for (const std::string& define : source.defines) head << "#define " << define << "\n";
+    head << "#line " << line_number + 1 << " 0\n";
   }
   if (!have_version) {
     return Error{"atmosphere: shader " + source.name + " has no #version line"};
   }
-  out.text = text.str();
+  std::string rest;
+  for (std::string l; std::getline(in, l);) rest += l + "\n";
+  std::set<std::string> included;
+  std::ostringstream body;
+  if (Status s = splice_includes(source, source.name, rest, 0, line_number + 1, included, out, body);
+      !s) {
+    return Error{s.message()};
+  }
+  out.text = head.str() + body.str();
   return out;
 }
 

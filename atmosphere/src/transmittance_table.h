@@ -1,3 +1,4 @@
+// Internal (the renderer's plumbing; tests include it from atmosphere/src).
 // The transmittance table: the optical depth tau(r, mu) from radius r along zenith
 // cosine mu to the top of the atmosphere, for every ray that does not meet the
 // ground, at a set of wavelengths (T = exp(-tau)). Computed once per atmosphere on
@@ -24,7 +25,6 @@
 
 #include "atmosphere/params.h"
 #include "atmosphere/result.h"
-#include "atmosphere/shader_atmosphere.h"
 
 namespace atmosphere {
 
@@ -60,7 +60,7 @@ struct TransmittanceTableOptions {
 struct TransmittanceTable {
   int width = 0;
   int height = 0;
-  int layers = 0;                      // band_count(wavelengths_nm.size())
+  int layers = 0;                      // bands: ceil(wavelengths / 4)
   std::vector<double> wavelengths_nm;  // wavelength i is channel i % 4 of layer i / 4
   // The mapping's parameters (the table's size above is the rest).
   float bottom_radius_m = 0.0f;

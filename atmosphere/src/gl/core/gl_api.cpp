@@ -1,4 +1,4 @@
-#include "gl/gl_api.h"
+#include "gl/core/gl_api.h"
 
 #include <cstdio>
 #include <string>

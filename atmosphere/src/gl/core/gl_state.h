@@ -1,0 +1,92 @@
+// Saves the GL state a pass declares it changes, and restores it (RAII). Each
+// pass of the renderer declares its own list (atmosphere/renderer.h documents
+// them, pass by pass); keep the two in step.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "gl/core/gl_api.h"
+
+namespace atmosphere::gl {
+
+// The capabilities a drawing pass sets (disables, but for the pass's own depth
+// test and blending) and restores.
+inline constexpr std::array<GLenum, 10> kRasterCapabilities = {
+    GL_BLEND,          GL_DEPTH_TEST,       GL_CULL_FACE,          GL_SCISSOR_TEST,
+    GL_STENCIL_TEST,   GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_COLOR_LOGIC_OP, GL_MULTISAMPLE};
+
+// The pixel-unpack parameters set for uploads.
+inline constexpr std::array<GLenum, 8> kUnpackParameters = {
+    GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,  GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_ROWS,
+    GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_IMAGES, GL_UNPACK_SWAP_BYTES,   GL_UNPACK_LSB_FIRST};
+
+// What a pass changes.
+struct GlStateDeclaration {
+  bool program = false;       // the current program
+  bool vertex_array = false;  // the vertex array and GL_ARRAY_BUFFER bindings
+  bool framebuffers = false;  // the draw and read framebuffer bindings
+  bool viewport = false;
+  // The texture units (0-based) whose GL_TEXTURE_2D and GL_TEXTURE_2D_ARRAY
+  // bindings and sampler binding it changes (and then the active texture unit).
+  std::vector<int> texture_units;
+  // Indexed GL_UNIFORM_BUFFER binding points [first, first + count) (buffer,
+  // offset, size) and the generic GL_UNIFORM_BUFFER binding.
+  int uniform_binding_first = 0;
+  int uniform_binding_count = 0;
+  bool unpack = false;  // kUnpackParameters and GL_PIXEL_UNPACK_BUFFER
+  bool raster = false;  // kRasterCapabilities, the colour write mask, the polygon mode
+  bool depth = false;   // glDepthFunc and glDepthMask
+  bool blend = false;   // glBlendFuncSeparate and glBlendEquationSeparate
+};
+
+class GlStateScope {
+ public:
+  GlStateScope(const GlApi& gl, GlStateDeclaration declaration);
+  ~GlStateScope();
+  GlStateScope(const GlStateScope&) = delete;
+  GlStateScope& operator=(const GlStateScope&) = delete;
+
+ private:
+  struct UnitBindings {
+    GLint texture_2d = 0;
+    GLint texture_2d_array = 0;
+    GLint sampler = 0;
+  };
+  struct UniformBinding {
+    GLint buffer = 0;
+    GLint64 start = 0;
+    GLint64 size = 0;
+  };
+  const GlApi& gl_;
+  GlStateDeclaration declared_;
+  GLint program_ = 0;
+  GLint vertex_array_ = 0;
+  GLint array_buffer_ = 0;
+  GLint draw_framebuffer_ = 0;
+  GLint read_framebuffer_ = 0;
+  std::array<GLint, 4> viewport_{};
+  GLint active_texture_ = GL_TEXTURE0;
+  std::vector<UnitBindings> units_;
+  GLint uniform_buffer_ = 0;
+  std::vector<UniformBinding> uniform_bindings_;
+  GLint pixel_unpack_buffer_ = 0;
+  std::array<GLint, kUnpackParameters.size()> unpack_{};
+  std::array<GLboolean, 4> colour_mask_{};
+  std::array<GLint, 2> polygon_mode_{};
+  std::array<GLboolean, kRasterCapabilities.size()> enables_{};
+  GLint depth_func_ = GL_LESS;
+  GLboolean depth_mask_ = GL_TRUE;
+  std::array<GLint, 6> blend_{};  // src rgb, dst rgb, src alpha, dst alpha, eq rgb, eq alpha
+};
+
+// Puts the unpack parameters in the default state for tightly packed uploads
+// from client memory (and unbinds any pixel-unpack buffer).
+void set_default_unpack_state(const GlApi& gl);
+
+// Disables kRasterCapabilities and sets a full colour mask and filled polygons:
+// the state in which a pass writes exactly the values its shader outputs.
+void set_plain_raster_state(const GlApi& gl);
+
+}  // namespace atmosphere::gl

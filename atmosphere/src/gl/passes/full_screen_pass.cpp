@@ -1,0 +1,90 @@
+#include "gl/passes/full_screen_pass.h"
+
+#include "gl/core/shader_library.h"
+#include "shader_types.h"
+
+namespace atmosphere::gl {
+namespace {
+
+// Binds uniform block `name` of `program` to `binding`, after checking that its
+// std140 size is the C++ struct's.
+Status bind_block(const GlApi& gl, GLuint program, const std::string& program_name,
+                  const char* name, GLuint binding, std::size_t cpp_size) {
+  const GLuint index = gl.GetUniformBlockIndex(program, name);
+  if (index == GL_INVALID_INDEX) return {};  // not used by this program
+  GLint size = 0;
+  gl.GetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+  if (static_cast<std::size_t>(size) != cpp_size) {
+    return Error{"atmosphere: program " + program_name + ": uniform block " + name + " is " +
+                 std::to_string(size) + " bytes in GLSL but " + std::to_string(cpp_size) +
+                 " in C++ (shaders/shared/params.glsl must keep to rows of 16 bytes)"};
+  }
+  gl.UniformBlockBinding(program, index, binding);
+  return {};
+}
+
+}  // namespace
+
+Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
+                                         const PassVariant& variant, const PassBindings& bindings,
+                                         const std::vector<std::pair<std::string, int>>& samplers) {
+  const std::vector<std::string> defines = {
+      "ATMOSPHERE_BANDS " + std::to_string(variant.bands),
+      std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false")};
+  Result<ShaderSource> vertex = embedded_shader("fullscreen.vert.glsl", defines);
+  if (!vertex) return Error{vertex.message()};
+  Result<ShaderSource> fragment = embedded_shader(fragment_name, defines);
+  if (!fragment) return Error{fragment.message()};
+  Result<GLuint> built = build_program(gl, fragment_name, *vertex, *fragment);
+  if (!built) return Error{built.message()};
+  GlName program = adopt_program(gl, *built);
+  const auto binding = static_cast<GLuint>(bindings.uniform_binding);
+  if (Status s = bind_block(gl, program.get(), fragment_name, "AtmosphereBlock", binding,
+                            sizeof(shader::AtmosphereUniforms));
+      !s) {
+    return Error{s.message()};
+  }
+  if (Status s = bind_block(gl, program.get(), fragment_name, "ViewBlock", binding + 1,
+                            sizeof(shader::ViewParameters));
+      !s) {
+    return Error{s.message()};
+  }
+  GlStateDeclaration current_program;
+  current_program.program = true;
+  GlStateScope scope(gl, current_program);
+  gl.UseProgram(program.get());
+  for (const auto& [name, unit] : samplers) {
+    gl.Uniform1i(gl.GetUniformLocation(program.get(), name.c_str()), unit);
+  }
+  return program;
+}
+
+GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vector<int> units,
+                                          bool blend) {
+  GlStateDeclaration d;
+  d.program = true;
+  d.vertex_array = true;
+  d.framebuffers = true;
+  d.viewport = true;
+  d.texture_units = std::move(units);
+  d.uniform_binding_first = bindings.uniform_binding;
+  d.uniform_binding_count = 2;
+  d.raster = true;
+  d.depth = true;
+  d.blend = blend;
+  return d;
+}
+
+void begin_full_screen_pass(const GlApi& gl, GLuint framebuffer, const Viewport& viewport,
+                            GLuint program, GLuint vertex_array) {
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  gl.Viewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  set_plain_raster_state(gl);
+  gl.DepthMask(GL_FALSE);
+  gl.UseProgram(program);
+  gl.BindVertexArray(vertex_array);
+}
+
+void draw_full_screen_triangle(const GlApi& gl) { gl.DrawArrays(GL_TRIANGLES, 0, 3); }
+
+}  // namespace atmosphere::gl

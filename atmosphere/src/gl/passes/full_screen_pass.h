@@ -1,0 +1,59 @@
+// What the renderer's full-screen passes share: their program (the full-screen
+// triangle of fullscreen.vert.glsl and a fragment shader, with the uniform
+// blocks bound to the renderer's binding points and their sizes checked
+// against the C++ twins), the GL state they declare, and their draw.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "atmosphere/renderer.h"
+#include "atmosphere/result.h"
+#include "gl/core/gl_api.h"
+#include "gl/core/gl_objects.h"
+#include "gl/core/gl_state.h"
+
+namespace atmosphere::gl {
+
+// The renderer's texture unit and first uniform buffer binding point
+// (RendererOptions::texture_unit, uniform_buffer_binding).
+struct PassBindings {
+  int texture_unit = 0;
+  int uniform_binding = 0;
+};
+
+// What a pass's program is compiled for (march.glsl's compile-time
+// ATMOSPHERE_BANDS and ATMOSPHERE_FOG_MEDIUM): the number of bands of
+// wavelengths, and whether the fog medium is on.
+struct PassVariant {
+  int bands = 1;
+  bool fog_medium = false;
+  bool operator==(const PassVariant& o) const {
+    return bands == o.bands && fog_medium == o.fog_medium;
+  }
+  bool operator!=(const PassVariant& o) const { return !(*this == o); }
+};
+
+// Builds the program of `fragment_name` (an embedded shader) for `variant`;
+// `samplers` names its sampler uniforms and the units they read. An error carries the
+// compiler's log, or names a uniform block whose size differs from its C++
+// twin (shaders/shared/params.glsl's layout rule broken).
+Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
+                                         const PassVariant& variant, const PassBindings& bindings,
+                                         const std::vector<std::pair<std::string, int>>& samplers);
+
+// The state a full-screen pass changes: program, vertex array, framebuffers,
+// viewport, the texture `units`, the two uniform bindings, the raster state,
+// the depth function and mask, and (`blend`) the blend functions.
+GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vector<int> units,
+                                          bool blend);
+
+// Binds the draw framebuffer, the viewport, the program and the vertex array,
+// and puts the raster state to plain (gl_state.h); the caller then sets its
+// own depth test and blending and calls draw_full_screen_triangle.
+void begin_full_screen_pass(const GlApi& gl, GLuint framebuffer, const Viewport& viewport,
+                            GLuint program, GLuint vertex_array);
+void draw_full_screen_triangle(const GlApi& gl);
+
+}  // namespace atmosphere::gl

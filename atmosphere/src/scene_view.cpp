@@ -1,0 +1,74 @@
+#include "atmosphere/scene_view.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <sstream>
+
+namespace atmosphere {
+
+glm::dvec3 up_vector(UpAxis up) {
+  return up == UpAxis::kPositiveZ ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(0.0, 1.0, 0.0);
+}
+
+glm::dvec3 camera_world_position(const SceneView& view) {
+  return glm::dvec3(glm::inverse(view.view)[3]);
+}
+
+glm::dvec3 camera_planet_position(const SceneView& view, double bottom_radius_m) {
+  if (view.planet_centre) {
+    return (camera_world_position(view) - *view.planet_centre) * view.metres_per_unit;
+  }
+  return (bottom_radius_m + view.camera_altitude_m) * up_vector(view.up);
+}
+
+namespace {
+
+bool finite(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Status validate(const SceneView& view, double bottom_radius_m) {
+  std::ostringstream error;
+  if (!finite(view.view)) error << "view.view has a non-finite element\n";
+  if (!finite(view.projection)) error << "view.projection has a non-finite element\n";
+  // A perspective projection's last row is (0, 0, -1, 0): clip w = -z_eye.
+  const glm::dmat4& p = view.projection;
+  if (p[0][3] != 0.0 || p[1][3] != 0.0 || p[2][3] != -1.0 || p[3][3] != 0.0) {
+    error << "view.projection is not an OpenGL perspective projection (its last row must be "
+             "(0, 0, -1, 0); orthographic projections are not supported)\n";
+  }
+  if (!(view.metres_per_unit > 0.0) || !std::isfinite(view.metres_per_unit)) {
+    error << "view.metres_per_unit = " << view.metres_per_unit << " must be finite and > 0\n";
+  }
+  const double sun = glm::length(view.sun_direction);
+  if (!(std::abs(sun - 1.0) <= 1e-6)) {
+    error << "view.sun_direction has length " << sun << "; it must be a unit vector\n";
+  }
+  if (view.planet_centre) {
+    const glm::dvec3 c = *view.planet_centre;
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
+      error << "view.planet_centre must be finite\n";
+    } else if (finite(view.view) &&
+               glm::length(camera_planet_position(view, bottom_radius_m)) < bottom_radius_m) {
+      error << "view.planet_centre puts the camera below the ground (its distance from the "
+               "centre is less than the planet's radius, "
+            << bottom_radius_m << " m)\n";
+    }
+  } else if (!(view.camera_altitude_m >= 0.0) || !std::isfinite(view.camera_altitude_m)) {
+    error << "view.camera_altitude_m = " << view.camera_altitude_m << " must be finite and >= 0\n";
+  }
+  std::string text = error.str();
+  if (text.empty()) return {};
+  text.pop_back();
+  return Error{text};
+}
+
+}  // namespace atmosphere

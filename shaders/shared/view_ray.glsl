@@ -1,0 +1,136 @@
+// view_ray.glsl -- what one view ray sees: the sky (sky pass) and the aerial
+// perspective in front of a scene point (composite pass), for every band, as
+// the passes run them and as the CPU runs them.
+// Rules of the shared source: see geometry.glsl; the uniform blocks: see
+// ATMOSPHERE_UNIFORMS_PARAMS in params.glsl.
+#ifndef ATMOSPHERE_VIEW_RAY_GLSL
+#define ATMOSPHERE_VIEW_RAY_GLSL
+
+#include "colour.glsl"
+#include "fog.glsl"
+#include "march.glsl"
+
+// The ray from a camera at `camera` (xyz: relative to the planet's centre, m; w:
+// its exact altitude) along the unit `direction`, the sun toward the unit
+// `sun`, all in one frame.
+void get_view_ray(IN(AtmosphereParameters) atmosphere, vec4 camera, vec3 sun, vec3 direction,
+                  OUT(ViewRay) ray) {
+  vec3 position = vec3(camera);
+  float r0 = length(position);
+  vec3 zenith = position / max(r0, 1e-30f);
+  float r = r0;
+  float mu = clamp_cosine(dot(zenith, direction));
+  ray.nu = clamp_cosine(dot(direction, sun));
+  ray.mu_s = clamp_cosine(dot(zenith, sun));
+  ray.h = camera.w;
+  float offset;
+  ray.in_atmosphere = move_to_top_atmosphere_boundary(atmosphere, r, mu, offset);
+  if (offset > 0.0f) {
+    ray.mu_s = cosine_at_distance(r0, ray.mu_s, ray.nu, offset, r);
+    ray.h = atmosphere.top_radius - atmosphere.bottom_radius;
+  }
+  ray.r = clamp_radius(atmosphere, r);
+  ray.mu = mu;
+  ray.offset = offset;
+}
+
+// The ray from the view's camera along the unit `direction`.
+void get_camera_view_ray(ATMOSPHERE_UNIFORMS_PARAMS vec3 direction, OUT(ViewRay) ray) {
+  get_view_ray(u_atmosphere.atmosphere, u_view.camera, vec3(u_view.sun_direction), direction,
+               ray);
+}
+
+// The sky along `ray`: single scattering by the atmosphere and the fog medium,
+// the ground and the sun disk (as the view asks for them), both seen through the
+// atmosphere and the fog; linear sRGB, cd m^-2.
+vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
+                      IN(ViewRay) ray) {
+  bool sun_disk =
+      u_view.sun_disk != 0 && ray.nu >= cos(u_atmosphere.atmosphere.sun_angular_radius);
+  vec3 rgb = vec3(0.0f);
+  if (!ray.in_atmosphere) {
+    // Empty space: only the unattenuated sun disk.
+    if (sun_disk) {
+      for (int k = 0; k < ATMOSPHERE_BAND_COUNT; ++k) {
+        rgb += get_band_radiance_rgb(
+            u_atmosphere.colours[k],
+            get_sun_disk_radiance(u_atmosphere.atmosphere, u_atmosphere.bands[k], vec4(1.0f)));
+      }
+    }
+    return rgb;
+  }
+  bool meets_ground = ray_intersects_ground(u_atmosphere.atmosphere, ray.r, ray.mu);
+  float distance =
+      distance_to_nearest_atmosphere_boundary(u_atmosphere.atmosphere, ray.r, ray.mu, meets_ground);
+  ViewMarchColumns columns;
+  rgb = march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray, distance, columns);
+  // The ground (one sun lookup per band at the ground point) and the sun disk,
+  // both attenuated by the march's transmittance along the whole ray.
+  bool ground = u_view.ground != 0 && meets_ground;
+  sun_disk = sun_disk && !meets_ground;
+  if (!ground && !sun_disk) return rgb;
+  float bottom = u_atmosphere.atmosphere.bottom_radius;
+  float mu_s_ground = cosine_at_distance(ray.r, ray.mu_s, ray.nu, distance, bottom);
+  vec2 ground_uv;
+  float ground_fraction;
+  vec3 unused_column;
+  get_sun_visibility(u_atmosphere.atmosphere, bottom, mu_s_ground, false, 1, ground_uv,
+                     ground_fraction, unused_column);
+  float fog_sun_column = 0.0f;
+  if (ground && ATMOSPHERE_FOG_MEDIUM && ground_fraction > 0.0f) {
+    fog_sun_column = get_fog_column(
+        u_atmosphere.fog.profile, bottom, 0.0f, mu_s_ground,
+        distance_to_top_atmosphere_boundary(u_atmosphere.atmosphere, bottom, mu_s_ground));
+  }
+  for (int k = 0; k < ATMOSPHERE_BAND_COUNT; ++k) {
+    vec4 view_transmittance = get_view_march_transmittance(u_atmosphere.bands[k], columns);
+    vec4 l = vec4(0.0f);
+    if (ground) {
+      vec4 sun = get_ground_sun_transmittance(u_atmosphere.bands[k], transmittance_texture, k,
+                                              ground_uv, ground_fraction, fog_sun_column);
+      l += get_ground_radiance(u_atmosphere.bands[k], sun, mu_s_ground, view_transmittance);
+    }
+    if (sun_disk) {
+      l += get_sun_disk_radiance(u_atmosphere.atmosphere, u_atmosphere.bands[k],
+                                 view_transmittance);
+    }
+    rgb += get_band_radiance_rgb(u_atmosphere.colours[k], l);
+  }
+  return rgb;
+}
+
+// The aerial perspective in front of a scene point at `distance` (m) from the
+// camera along `ray`, whose direction makes cosine `forward_cosine` with the
+// camera's forward axis (for the eye-plane fog distance): the scene's colour C
+// becomes transmittance * C + inscatter (linear sRGB, cd m^-2), with the
+// atmosphere and the fog medium integrated together and the GL fog modes
+// applied last: f (T C + S) + (1 - f) C_fog. The segment ends where the ray meets
+// the ground or leaves the atmosphere, if that is nearer.
+void get_aerial_perspective(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
+                            IN(ViewRay) ray, float distance, float forward_cosine,
+                            OUT(vec3) inscatter, OUT(vec3) transmittance) {
+  inscatter = vec3(0.0f);
+  transmittance = vec3(1.0f);
+  if (ray.in_atmosphere && distance > ray.offset) {
+    bool meets_ground = ray_intersects_ground(u_atmosphere.atmosphere, ray.r, ray.mu);
+    float segment_length = min(distance - ray.offset,
+                               distance_to_nearest_atmosphere_boundary(
+                                   u_atmosphere.atmosphere, ray.r, ray.mu, meets_ground));
+    ViewMarchColumns columns;
+    inscatter =
+        march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray, segment_length, columns);
+    transmittance = vec3(0.0f);
+    for (int k = 0; k < ATMOSPHERE_BAND_COUNT; ++k) {
+      transmittance +=
+          get_band_transmittance_rgb(u_atmosphere.colours[k],
+                                     get_view_march_transmittance(u_atmosphere.bands[k], columns));
+    }
+    transmittance = max(transmittance, vec3(0.0f));
+  }
+  FogParameters fog = u_atmosphere.fog;
+  float f = get_gl_fog_factor(fog, get_gl_fog_distance(fog, distance, forward_cosine));
+  inscatter = f * inscatter + (1.0f - f) * vec3(fog.colour);
+  transmittance = f * transmittance;
+}
+
+#endif  // ATMOSPHERE_VIEW_RAY_GLSL
