@@ -37,6 +37,9 @@ ColumnDensity densities_at(const AtmosphereParams& params, double altitude_m) {
   if (params.rayleigh) d.rayleigh_m = density(params.rayleigh->density, altitude_m);
   if (params.mie) d.mie_m = density(params.mie->density, altitude_m);
   if (params.ozone) d.ozone_m = density(params.ozone->density, altitude_m);
+  if (params.fog && params.fog->mode == FogMode::kMedium) {
+    d.fog_m = density(params.fog->density, altitude_m);
+  }
   return d;
 }
 
@@ -46,11 +49,8 @@ ColumnDensity column_density(const AtmosphereParams& params, double r, double mu
   detail::path_nodes(0.0, length_m, -r * mu, samples, nodes);
   ColumnDensity column;
   for (const auto& node : nodes) {
-    const ColumnDensity d =
-        densities_at(params, radius_at(r, mu, node.t_m) - params.bottom_radius_m);
-    column.rayleigh_m += d.rayleigh_m * node.weight_m;
-    column.mie_m += d.mie_m * node.weight_m;
-    column.ozone_m += d.ozone_m * node.weight_m;
+    column +=
+        densities_at(params, radius_at(r, mu, node.t_m) - params.bottom_radius_m) * node.weight_m;
   }
   return column;
 }
@@ -68,7 +68,8 @@ std::vector<double> optical_depth(const SampledAtmosphere& a, const ColumnDensit
   for (size_t i = 0; i < tau.size(); ++i) {
     tau[i] = a.rayleigh_scattering_per_m[i] * column.rayleigh_m +
              a.mie_extinction_per_m[i] * column.mie_m +
-             a.ozone_absorption_per_m[i] * column.ozone_m;
+             a.ozone_absorption_per_m[i] * column.ozone_m +
+             a.fog_extinction_per_m[i] * column.fog_m;
   }
   return tau;
 }

@@ -10,12 +10,26 @@
 
 namespace atmosphere {
 
-// Integral of each medium's relative density along a path, in metres.
+// Integral of each medium's relative density along a path, in metres (or, from
+// densities_at, the relative densities at a point, dimensionless).
 struct ColumnDensity {
   double rayleigh_m = 0.0;
   double mie_m = 0.0;
   double ozone_m = 0.0;
+  // The fog medium (FogMode::kMedium) at its plain density, as a shadow ray sees
+  // it: a view ray's start distance and opacity cutoff are the integrator's to
+  // apply. Zero without a fog medium, so that sums keep their fog-free values.
+  double fog_m = 0.0;
 };
+
+// Sums and scalings of columns, per medium (a column is a vector over the media).
+inline ColumnDensity operator+(const ColumnDensity& a, const ColumnDensity& b) {
+  return {a.rayleigh_m + b.rayleigh_m, a.mie_m + b.mie_m, a.ozone_m + b.ozone_m, a.fog_m + b.fog_m};
+}
+inline ColumnDensity operator*(const ColumnDensity& c, double s) {
+  return {c.rayleigh_m * s, c.mie_m * s, c.ozone_m * s, c.fog_m * s};
+}
+inline ColumnDensity& operator+=(ColumnDensity& a, const ColumnDensity& b) { return a = a + b; }
 
 // The coefficients of an atmosphere sampled at a set of wavelengths.
 struct SampledAtmosphere {
@@ -52,10 +66,11 @@ ColumnDensity column_density(const AtmosphereParams& params, double r, double mu
 ColumnDensity column_density_to_boundary(const AtmosphereParams& params, double r, double mu,
                                          int samples = kDefaultPathSamples);
 
-// Optical depth at each sampled wavelength for a column density.
+// Optical depth at each sampled wavelength for a column density (the fog's
+// extinction times fog_m included).
 std::vector<double> optical_depth(const SampledAtmosphere& atmosphere, const ColumnDensity& column);
 
-// Relative densities of the three media at an altitude.
+// Relative densities of the media at an altitude (the fog's plain density).
 ColumnDensity densities_at(const AtmosphereParams& params, double altitude_m);
 
 }  // namespace atmosphere
