@@ -201,5 +201,78 @@ TEST(Reference, ConvergesWithSampleCountAtSunset) {
   EXPECT_LT((view_error + shadow_error) / d, 5e-3);
 }
 
+TEST(Reference, FogFreeResultsAreUnchangedBitForBit) {
+  // Values computed by the integrator before the fog medium, finite segments and
+  // scenes were added (commit 3fa47d1, this toolchain's libm), compared exactly:
+  // every term the fog brings is +0 without a fog medium, and a GL fog mode
+  // leaves trace() and the sky alone.
+  ReferenceOptions o = few_wavelengths(64);
+  o.shadow_samples = 32;
+  struct Expected {
+    double elevation_deg, azimuth_rad, sun_elevation_deg;
+    bool meets_ground;
+    double radiance[3], sun_radiance[3], transmittance[3];
+  };
+  const Expected rays[] = {
+      {1.0,
+       0.5,
+       2.0,
+       false,
+       {0x1.25567b1c9499p-7, 0x1.071fc77c6ad9cp-3, 0x1.73f12ef53e8c2p-2},
+       {0.0, 0.0, 0.0},
+       {0x1.22ebb7c82624dp-10, 0x1.49224001fd775p-5, 0x1.cb10f94271ccp-3}},
+      {-10.0,
+       0.3,
+       30.0,
+       true,
+       {0x1.0e9530b3c45c2p-6, 0x1.6ee493ddd66bbp-6, 0x1.58a6796cc2759p-6},
+       {0.0, 0.0, 0.0},
+       {0x1.fee53c8d4cffep-1, 0x1.ff786b9be3037p-1, 0x1.ffb2e07448613p-1}},
+      {60.0,
+       0.0,
+       60.0,
+       false,
+       {0x1.284fb0bc64affp-4, 0x1.be45d773f2e25p-5, 0x1.28917a5dab814p-5},
+       {0x1.25701e14dbd83p+14, 0x1.665026194adcep+14, 0x1.3c0f2e55acaf7p+14},
+       {0x1.76a2e0c99589dp-1, 0x1.b38b199d0655p-1, 0x1.dc66b452eb13fp-1}},
+  };
+  const struct {
+    int x, y;
+    glm::vec4 rgba;
+  } pixels[] = {
+      {3, 0, {0x1.1d73f4p+9f, 0x1.6fa6fep+9f, 0x1.10eb3p+10f, 1.0f}},
+      {0, 1, {0x1.8f5ea8p+10f, 0x1.e807f8p+10f, 0x1.43a858p+11f, 1.0f}},
+      {6, 3, {0x1.ea59cap+8f, 0x1.399158p+8f, 0x1.291deap+7f, 1.0f}},
+  };
+  AtmosphereParams gl_fog = earth_preset();
+  gl_fog.fog = FogParams{};  // FogMode::kExp
+  gl_fog.fog->density_per_m = 1e-3;
+  for (const AtmosphereParams& p : {earth_preset(), gl_fog}) {
+    const ReferenceIntegrator ref(p, o);
+    const glm::dvec3 camera(0, 0, kBottom + 10.0);
+    for (const Expected& e : rays) {
+      const RayResult ray =
+          ref.trace(camera, direction_from_angles(radians(e.elevation_deg), e.azimuth_rad),
+                    direction_from_angles(radians(e.sun_elevation_deg), e.azimuth_rad));
+      EXPECT_EQ(ray.meets_ground, e.meets_ground);
+      for (size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(ray.radiance[i], e.radiance[i]) << e.elevation_deg << " " << i;
+        EXPECT_EQ(ray.sun_radiance[i], e.sun_radiance[i]) << e.elevation_deg << " " << i;
+        EXPECT_EQ(ray.transmittance[i], e.transmittance[i]) << e.elevation_deg << " " << i;
+      }
+    }
+    SkyView view;
+    view.camera.model = CameraModel::kEquirect;
+    view.camera.width = 8;
+    view.camera.height = 4;
+    view.sun_elevation_rad = radians(10.0);
+    ReferenceCost cost;
+    const Image image = ref.render(view, &cost);
+    for (const auto& px : pixels) EXPECT_EQ(image.at(px.x, px.y), px.rgba) << px.x << "," << px.y;
+    EXPECT_EQ(cost.view_samples, 2048u);
+    EXPECT_EQ(cost.shadow_samples, 66048u);
+  }
+}
+
 }  // namespace
 }  // namespace atmosphere

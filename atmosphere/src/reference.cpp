@@ -1,10 +1,13 @@
 #include "atmosphere/reference.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <thread>
 
 #include "atmosphere/colour.h"
@@ -23,7 +26,8 @@ ReferenceIntegrator::ReferenceIntegrator(const AtmosphereParams& params, Referen
     : params_(params),
       options_(std::move(options)),
       sampled_(sample_atmosphere(params_, options_.wavelengths_nm)),
-      xyz_weights_(spectrum_to_xyz_weights(options_.wavelengths_nm)) {}
+      xyz_weights_(spectrum_to_xyz_weights(options_.wavelengths_nm)),
+      srgb_transmittance_weights_(transmittance_to_linear_srgb_weights(xyz_weights_)) {}
 
 namespace {
 
@@ -32,13 +36,39 @@ double mie_phase(const MieMedium& mie, double nu) {
                                                            : henyey_greenstein_phase(mie.g, nu);
 }
 
+const FogParams* fog_medium(const AtmosphereParams& params) {
+  return params.fog && params.fog->mode == FogMode::kMedium ? &*params.fog : nullptr;
+}
+
+// The GL fog factor (OpenGL 2.1, section 3.10) in double precision, clamped to
+// [0, 1]; 1 for anything but a GL mode. `c` is the caller's distance, m.
+double gl_fog_factor(const FogParams& fog, double c) {
+  double f = 1.0;
+  switch (fog.mode) {
+    case FogMode::kLinear:
+      f = (fog.end_m - c) / (fog.end_m - fog.start_m);
+      break;
+    case FogMode::kExp:
+      f = std::exp(-fog.density_per_m * c);
+      break;
+    case FogMode::kExp2: {
+      const double x = fog.density_per_m * c;
+      f = std::exp(-x * x);
+      break;
+    }
+    case FogMode::kMedium:
+      break;
+  }
+  return std::clamp(f, 0.0, 1.0);
+}
+
 struct Counters {
   std::uint64_t view = 0;
   std::uint64_t shadow = 0;
 };
 
 // Column density from planet-centred point x toward the sun, or nothing when the
-// planet blocks the (point) sun.
+// planet blocks the (point) sun. It includes the fog at its plain density.
 std::optional<ColumnDensity> sun_column(const AtmosphereParams& params, const glm::dvec3& x,
                                         const glm::dvec3& sun, int samples, Counters& counters) {
   const double r = glm::length(x);
@@ -48,9 +78,95 @@ std::optional<ColumnDensity> sun_column(const AtmosphereParams& params, const gl
   return column_density(params, r, mu_s, distance_to_top(r, mu_s, params.top_radius_m), samples);
 }
 
-RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& options,
-                    const SampledAtmosphere& a, const glm::dvec3& position, const glm::dvec3& dir,
-                    const glm::dvec3& sun, Counters& counters) {
+// The fog's column density (m) along the view ray from distance t0 to t (m),
+// by the physics layer's brute-force quadrature with `samples` nodes.
+double fog_column(const AtmosphereParams& params, const glm::dvec3& position, const glm::dvec3& dir,
+                  double t0, double t, int samples, Counters& counters) {
+  if (!(t > t0)) return 0.0;
+  const glm::dvec3 x0 = position + t0 * dir;
+  const double r0 = glm::length(x0);
+  counters.view += static_cast<std::uint64_t>(samples);
+  return column_density(params, r0, clamp_cosine(glm::dot(x0, dir) / r0), t - t0, samples).fog_m;
+}
+
+// Where a view ray sees the fog medium: [begin_m, end_m] along it (m from the
+// camera), empty unless end_m > begin_m.
+struct FogWindow {
+  double begin_m = 0.0;
+  double end_m = 0.0;
+};
+
+// The fog window of the view ray over the atmosphere segment `segment`, needed
+// only up to `needed_m` (a shorter scene segment skips the root-find when it ends
+// before the fog begins; otherwise the cutoff is that of the whole ray, so that a
+// scene segment sees exactly the fog that the sky ray sees).
+FogWindow fog_window(const AtmosphereParams& params, const glm::dvec3& position,
+                     const glm::dvec3& dir, const AtmosphereSegment& segment, double needed_m,
+                     int samples, Counters& counters) {
+  const FogParams* fog = fog_medium(params);
+  if (!fog) return {};
+  const double cutoff_column_m = fog_cutoff_column_m(*fog);
+  if (!(cutoff_column_m > 0.0)) return {};
+  const double begin = std::max(fog->start_distance_m, segment.start_m);
+  if (!(std::min(segment.end_m, needed_m) > begin)) return {};
+  if (std::isinf(cutoff_column_m)) return {begin, segment.end_m};
+  const auto column = [&](double t) {
+    return fog_column(params, position, dir, begin, t, samples, counters);
+  };
+  const double whole = column(segment.end_m);
+  if (whole <= cutoff_column_m) return {begin, segment.end_m};
+  // Root of column(t) = cutoff in (begin, end): column is increasing with the
+  // fog's density as its derivative, so Newton's method converges fast where the
+  // density is smooth; a step that leaves the bracket or fails to halve the one
+  // before it falls back to bisection, which bounds the iterations whatever the
+  // profile (Numerical Recipes' rtsafe). It stops once the column matches the
+  // cutoff to the rounding of its n-term sum, or the bracket is a few ulps wide.
+  const double column_tolerance = samples * DBL_EPSILON * cutoff_column_m;
+  double lo = begin, hi = segment.end_m;
+  double t = begin + (hi - begin) * (cutoff_column_m / whole);
+  double step = hi - lo;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const double c = column(t);
+    if (std::abs(c - cutoff_column_m) <= column_tolerance) break;
+    (c < cutoff_column_m ? lo : hi) = t;
+    if (hi - lo <= 4.0 * DBL_EPSILON * hi) break;
+    const double rho =
+        density(fog->density, glm::length(position + t * dir) - params.bottom_radius_m);
+    const double newton = rho > 0.0 ? (cutoff_column_m - c) / rho : 0.0;
+    const double previous_step = step;
+    if (rho > 0.0 && t + newton > lo && t + newton < hi &&
+        std::abs(newton) < 0.5 * std::abs(previous_step)) {
+      step = newton;
+      t += newton;
+    } else {
+      step = 0.5 * (hi - lo);
+      t = lo + step;
+    }
+  }
+  return {begin, t};
+}
+
+// A part of a view ray, [start_m, end_m] from the camera, inside or outside the
+// fog window: the density is smooth on each part.
+struct ViewPiece {
+  double start_m;
+  double end_m;
+  bool fog;
+};
+
+// The whole ray (to the boundary or the ground, with the ground and the sun disk)
+// or, given `scene_distance_m`, the segment to a scene point that far along it.
+RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
+                    const glm::dvec3& dir, const glm::dvec3& sun,
+                    std::optional<double> scene_distance_m, Counters& counters) {
+  const AtmosphereParams& params = ref.params();
+  const ReferenceOptions& options = ref.options();
+  const SampledAtmosphere& a = ref.sampled();
+  const bool scene_segment = scene_distance_m.has_value();
+  // Anything not > 0 (NaN included) is an empty segment.
+  const double max_distance_m = !scene_segment
+                                    ? std::numeric_limits<double>::infinity()
+                                    : (*scene_distance_m > 0.0 ? *scene_distance_m : 0.0);
   const size_t n = a.wavelengths_nm.size();
   RayResult result;
   result.radiance.assign(n, 0.0);
@@ -61,46 +177,73 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
       atmosphere_segment(position, dir, params.bottom_radius_m, params.top_radius_m);
   const double nu = glm::dot(dir, sun);
   if (segment) {
-    result.meets_ground = segment->meets_ground;
+    const double end = std::min(segment->end_m, max_distance_m);
+    result.meets_ground = segment->meets_ground && !(max_distance_m < segment->end_m);
+    const FogWindow window =
+        fog_window(params, position, dir, *segment, end, options.view_samples, counters);
+    std::array<ViewPiece, 3> pieces{};
+    size_t piece_count = 0;
+    const auto add_piece = [&](double from, double to, bool fog) {
+      if (to > from) pieces[piece_count++] = {from, to, fog};
+    };
+    if (window.end_m > window.begin_m) {
+      add_piece(segment->start_m, std::min(window.begin_m, end), false);
+      add_piece(window.begin_m, std::min(window.end_m, end), true);
+      add_piece(window.end_m, end, false);
+    } else {
+      add_piece(segment->start_m, end, false);
+    }
+
     thread_local std::vector<detail::PathNode> nodes;
-    detail::path_nodes(segment->start_m, segment->end_m, -glm::dot(position, dir),
-                       options.view_samples, nodes);
-    counters.view += nodes.size();
     const double rayleigh_phase_value = rayleigh_phase(nu);
     const double mie_phase_value = params.mie ? mie_phase(*params.mie, nu) : 0.0;
-    ColumnDensity to_camera;                   // column density from the camera to the current node
-    double interval_start = segment->start_m;  // where the node's own interval begins
-    for (const auto& node : nodes) {
-      const glm::dvec3 x = position + node.t_m * dir;
-      const ColumnDensity d = densities_at(params, glm::length(x) - params.bottom_radius_m);
-      // The nodes' intervals tile the segment in order; the column up to the node
-      // itself adds the part of its own interval before it (exact for constant
-      // density, second order otherwise).
-      const double before_node = node.t_m - interval_start;
-      const ColumnDensity at_node{to_camera.rayleigh_m + d.rayleigh_m * before_node,
-                                  to_camera.mie_m + d.mie_m * before_node,
-                                  to_camera.ozone_m + d.ozone_m * before_node};
-      interval_start += node.weight_m;
-      to_camera.rayleigh_m += d.rayleigh_m * node.weight_m;
-      to_camera.mie_m += d.mie_m * node.weight_m;
-      to_camera.ozone_m += d.ozone_m * node.weight_m;
-      const auto sun_col = sun_column(params, x, sun, options.shadow_samples, counters);
-      if (!sun_col) continue;
-      const ColumnDensity total{at_node.rayleigh_m + sun_col->rayleigh_m,
-                                at_node.mie_m + sun_col->mie_m, at_node.ozone_m + sun_col->ozone_m};
-      const std::vector<double> tau = optical_depth(a, total);
-      for (size_t i = 0; i < n; ++i) {
-        const double scattering =
-            d.rayleigh_m * a.rayleigh_scattering_per_m[i] * rayleigh_phase_value +
-            d.mie_m * a.mie_scattering_per_m[i] * mie_phase_value;
-        result.radiance[i] +=
-            node.weight_m * scattering * a.solar_irradiance[i] * std::exp(-tau[i]);
+    const FogParams* fog = fog_medium(params);
+    const double fog_phase_value = fog ? henyey_greenstein_phase(fog->g, nu) : 0.0;
+    ColumnDensity to_camera;  // column density from the camera to the current node
+    for (size_t p = 0; p < piece_count; ++p) {
+      const ViewPiece& piece = pieces[p];
+      // Each piece gets the full node count: a fog a few hundred metres deep on a
+      // ray hundreds of kilometres long still gets its nodes.
+      detail::path_nodes(piece.start_m, piece.end_m, -glm::dot(position, dir), options.view_samples,
+                         nodes);
+      counters.view += nodes.size();
+      double interval_start = piece.start_m;  // where the node's own interval begins
+      for (const auto& node : nodes) {
+        const glm::dvec3 x = position + node.t_m * dir;
+        ColumnDensity d = densities_at(params, glm::length(x) - params.bottom_radius_m);
+        if (!piece.fog) d.fog_m = 0.0;  // outside the view ray's fog window
+        // The nodes' intervals tile the piece in order; the column up to the node
+        // itself adds the part of its own interval before it (exact for constant
+        // density, second order otherwise).
+        const ColumnDensity at_node = to_camera + d * (node.t_m - interval_start);
+        interval_start += node.weight_m;
+        to_camera += d * node.weight_m;
+        if (d.fog_m > 0.0) {
+          // The fog's isotropic ambient light needs no shadow ray (phase 1 / (4 pi)
+          // integrated over the sphere of incident directions is 1).
+          const std::vector<double> tau_view = optical_depth(a, at_node);
+          for (size_t i = 0; i < n; ++i) {
+            result.radiance[i] += node.weight_m * d.fog_m * a.fog_scattering_per_m[i] *
+                                  a.fog_ambient_radiance[i] * std::exp(-tau_view[i]);
+          }
+        }
+        const auto sun_col = sun_column(params, x, sun, options.shadow_samples, counters);
+        if (!sun_col) continue;
+        const std::vector<double> tau = optical_depth(a, at_node + *sun_col);
+        for (size_t i = 0; i < n; ++i) {
+          const double scattering =
+              d.rayleigh_m * a.rayleigh_scattering_per_m[i] * rayleigh_phase_value +
+              d.mie_m * a.mie_scattering_per_m[i] * mie_phase_value +
+              d.fog_m * a.fog_scattering_per_m[i] * fog_phase_value;
+          result.radiance[i] +=
+              node.weight_m * scattering * a.solar_irradiance[i] * std::exp(-tau[i]);
+        }
       }
     }
     result.optical_depth = optical_depth(a, to_camera);
     for (size_t i = 0; i < n; ++i) result.transmittance[i] = std::exp(-result.optical_depth[i]);
 
-    if (segment->meets_ground && options.ground) {
+    if (segment->meets_ground && options.ground && !scene_segment) {
       // Lambertian ground lit by the transmitted (point) sun.
       const glm::dvec3 g = position + segment->end_m * dir;
       const glm::dvec3 normal = glm::normalize(g);
@@ -120,7 +263,7 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
   // The sun disk: a uniform disk of solid angle 2 pi (1 - cos alpha) whose
   // radiance integrates to the solar irradiance, seen through the atmosphere.
   const double cos_alpha = std::cos(params.sun_angular_radius_rad);
-  if (options.sun_disk && !result.meets_ground && nu >= cos_alpha) {
+  if (options.sun_disk && !scene_segment && !result.meets_ground && nu >= cos_alpha) {
     const double solid_angle = 2.0 * kPi * (1.0 - cos_alpha);
     for (size_t i = 0; i < n; ++i)
       result.sun_radiance[i] = a.solar_irradiance[i] / solid_angle * result.transmittance[i];
@@ -133,15 +276,40 @@ RayResult trace_ray(const AtmosphereParams& params, const ReferenceOptions& opti
 RayResult ReferenceIntegrator::trace(const glm::dvec3& position_m, const glm::dvec3& direction,
                                      const glm::dvec3& sun) const {
   Counters counters;
-  return trace_ray(params_, options_, sampled_, position_m, direction, sun, counters);
+  return trace_ray(*this, position_m, direction, sun, std::nullopt, counters);
+}
+
+RayResult ReferenceIntegrator::trace_segment(const glm::dvec3& position_m,
+                                             const glm::dvec3& direction, const glm::dvec3& sun,
+                                             double distance_m) const {
+  Counters counters;
+  return trace_ray(*this, position_m, direction, sun, distance_m, counters);
+}
+
+CompositedPoint ReferenceIntegrator::composite(const RayResult& segment,
+                                               const glm::dvec3& scene_colour,
+                                               double fog_distance_m) const {
+  CompositedPoint point;
+  point.transmittance_srgb =
+      transmittance_to_linear_srgb(srgb_transmittance_weights_, segment.transmittance);
+  point.inscatter_srgb = xyz_to_linear_srgb(spectrum_to_xyz(xyz_weights_, segment.radiance));
+  point.fog_factor = params_.fog ? gl_fog_factor(*params_.fog, fog_distance_m) : 1.0;
+  point.srgb = point.transmittance_srgb * scene_colour + point.inscatter_srgb;
+  if (point.fog_factor < 1.0) {
+    point.srgb = point.fog_factor * point.srgb + (1.0 - point.fog_factor) * params_.fog->colour;
+  }
+  return point;
 }
 
 Image ReferenceIntegrator::render(const SkyView& view, ReferenceCost* cost,
-                                  const std::function<void(double)>& progress) const {
+                                  const std::function<void(double)>& progress,
+                                  const Scene& scene) const {
   const auto begin = std::chrono::steady_clock::now();
   Image image(view.camera.width, view.camera.height);
   const glm::dvec3 position = camera_position(params_.bottom_radius_m, view);
   const glm::dvec3 sun = sun_direction(view);
+  const glm::dvec3 forward = camera_forward(view.camera);
+  const bool eye_plane = params_.fog && params_.fog->distance == FogDistance::kEyePlane;
   const int height = view.camera.height;
   std::atomic<int> next_row{0};
   std::atomic<int> rows_done{0};
@@ -157,7 +325,16 @@ Image ReferenceIntegrator::render(const SkyView& view, ReferenceCost* cost,
           image.at(x, y) = glm::vec4(0.0f);
           continue;
         }
-        const RayResult ray = trace_ray(params_, options_, sampled_, position, *dir, sun, counters);
+        if (const auto point = scene ? scene(position, *dir) : std::nullopt) {
+          const RayResult segment =
+              trace_ray(*this, position, *dir, sun, point->distance_m, counters);
+          const double c =
+              eye_plane ? point->distance_m * glm::dot(*dir, forward) : point->distance_m;
+          const glm::dvec3 rgb = composite(segment, point->colour, c).srgb;
+          image.at(x, y) = glm::vec4(glm::vec3(rgb), 1.0f);
+          continue;
+        }
+        const RayResult ray = trace_ray(*this, position, *dir, sun, std::nullopt, counters);
         std::vector<double> total = ray.radiance;
         for (size_t i = 0; i < total.size(); ++i) total[i] += ray.sun_radiance[i];
         const glm::dvec3 rgb = xyz_to_linear_srgb(spectrum_to_xyz(xyz_weights_, total));

@@ -1,6 +1,7 @@
 // A float image in memory: linear sRGB radiance-derived colour (cd m^-2) with an
-// alpha that is 1 where the pixel shows the sky and 0 where the camera has no ray
-// (outside a fisheye's circle). Rows run top to bottom.
+// alpha that is 1 where the pixel has a view ray (the sky, or a scene point seen
+// through the air) and 0 where the camera has none (outside a fisheye's circle).
+// Rows run top to bottom.
 #pragma once
 
 #include <glm/vec4.hpp>
