@@ -1,6 +1,7 @@
 // `atmosphere-render probe`: one JSON object with every key, arrays of matching
 // lengths, transmittance = exp(-optical depth), a zenith transmittance that
-// matches the closed form, and exit code 2 for bad input.
+// matches the closed form, the segment to a scene point (--distance) and its
+// composite, and exit code 2 for bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,6 +91,102 @@ TEST_F(CliProbe, ThreeWavelengthsGiveEveryKey) {
   // A daylit sky: thousands of cd m^-2, bluer than it is red.
   EXPECT_GT(double(j["luminance_cd_m2"]), 100.0);
   EXPECT_GT(double(j["radiance"][0]), double(j["radiance"][2]));
+  // Without --distance there is no scene point.
+  for (const char* key :
+       {"aerial_transmittance", "aerial_inscatter", "composited_srgb_linear", "fog_factor"}) {
+    EXPECT_FALSE(j.contains(key)) << key;
+  }
+}
+
+// The keys --distance adds, checked like the others.
+void expect_scene_keys(const json& j, size_t wavelengths) {
+  for (const char* key : {"aerial_transmittance", "aerial_inscatter"}) {
+    ASSERT_TRUE(j.contains(key) && j[key].is_array()) << key;
+    ASSERT_EQ(j[key].size(), wavelengths) << key;
+    for (const json& v : j[key]) ASSERT_TRUE(v.is_number()) << key << ": " << v;
+  }
+  ASSERT_TRUE(j.contains("composited_srgb_linear") && j["composited_srgb_linear"].is_array());
+  ASSERT_EQ(j["composited_srgb_linear"].size(), 3u);
+  for (const json& v : j["composited_srgb_linear"]) ASSERT_TRUE(v.is_number());
+  // No GL fog in these atmospheres, so no fog factor.
+  EXPECT_FALSE(j.contains("fog_factor"));
+}
+
+glm::dvec3 rgb_of(const json& v) { return {double(v[0]), double(v[1]), double(v[2])}; }
+
+// T C + S from the printed spectra, as colour.h defines both. The doubles
+// round-trip through the JSON exactly and the arithmetic is the same; 1e-12
+// relative allows for a compiler that contracts it differently.
+glm::dvec3 expected_composite(const json& j, const glm::dvec3& colour) {
+  const std::vector<double> nm = j["wavelengths_nm"];
+  const std::vector<glm::dvec3> xyz = atmosphere::spectrum_to_xyz_weights(nm);
+  const glm::dvec3 t = atmosphere::transmittance_to_linear_srgb(
+      atmosphere::transmittance_to_linear_srgb_weights(xyz),
+      j["aerial_transmittance"].get<std::vector<double>>());
+  const glm::dvec3 s = atmosphere::xyz_to_linear_srgb(
+      atmosphere::spectrum_to_xyz(xyz, j["aerial_inscatter"].get<std::vector<double>>()));
+  return t * colour + s;
+}
+
+void expect_rgb_near(const glm::dvec3& actual, const glm::dvec3& expected) {
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(actual[c], expected[c], 1e-12 * std::max(1.0, std::abs(expected[c]))) << c;
+  }
+}
+
+TEST_F(CliProbe, ADistanceAddsTheSegmentToTheScenePoint) {
+  const std::string ray = "--wavelengths 450,550,650 --view-zenith 88 --sun-zenith 60";
+  const json j = probe_json(ray + " --distance 5000 --scene-colour 100,80,60");
+  expect_well_formed(j, 3);
+  expect_scene_keys(j, 3);
+  // The existing keys keep their meaning: the whole ray, as without --distance.
+  const json sky = probe_json(ray);
+  for (const char* key : kArrayKeys) EXPECT_EQ(j[key], sky[key]) << key;
+  EXPECT_EQ(j["srgb_linear"], sky["srgb_linear"]);
+  for (size_t i = 0; i < 3; ++i) {
+    // 5 km of a ray that goes on through the atmosphere: more transmittance
+    // and less in-scattering than the whole ray (its first part, attenuated by
+    // nothing after it), all of it positive.
+    const double t = j["aerial_transmittance"][i], l = j["aerial_inscatter"][i];
+    EXPECT_GT(t, double(j["transmittance"][i]));
+    EXPECT_LT(t, 1.0);
+    EXPECT_GT(l, 0.0);
+    EXPECT_LT(l, double(j["radiance"][i]));
+  }
+  expect_rgb_near(rgb_of(j["composited_srgb_linear"]),
+                  expected_composite(j, glm::dvec3(100.0, 80.0, 60.0)));
+}
+
+TEST_F(CliProbe, ASceneAtDistanceZeroIsItsOwnColour) {
+  const json j = probe_json("--wavelengths 450,550,650 --distance 0 --scene-colour 100,80,60");
+  expect_scene_keys(j, 3);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(double(j["aerial_transmittance"][i]), 1.0);
+    EXPECT_EQ(double(j["aerial_inscatter"][i]), 0.0);
+  }
+  // T = 1 acts on sRGB as 1 (the weights of each channel sum to 1, to rounding).
+  expect_rgb_near(rgb_of(j["composited_srgb_linear"]), glm::dvec3(100.0, 80.0, 60.0));
+}
+
+TEST_F(CliProbe, TheSceneColourDefaultsToBlack) {
+  const json j = probe_json("--wavelengths 450,550,650 --view-zenith 80 --distance 2000");
+  expect_scene_keys(j, 3);
+  // Black seen through the air is the air's own light.
+  expect_rgb_near(rgb_of(j["composited_srgb_linear"]), expected_composite(j, glm::dvec3(0.0)));
+}
+
+TEST_F(CliProbe, ADistanceBeyondTheGroundIsClippedThere) {
+  // Looking down from 1 km, a scene point 1000 km away lies under the ground:
+  // the segment is the view ray's air, the lit ground excluded.
+  const json j = probe_json(
+      "--altitude 1000 --view-zenith 120 --wavelengths 450,550,650 --distance 1e6 "
+      "--scene-colour 5,5,5");
+  expect_scene_keys(j, 3);
+  EXPECT_TRUE(bool(j["meets_ground"]));
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(double(j["aerial_transmittance"][i]), double(j["transmittance"][i]));
+    EXPECT_LT(double(j["aerial_inscatter"][i]), double(j["radiance"][i]));
+  }
 }
 
 TEST_F(CliProbe, DefaultIsTheReferences48Wavelengths) {
@@ -138,6 +235,11 @@ TEST_F(CliProbe, AParamsFileIsUsed) {
     EXPECT_EQ(double(j["optical_depth"][i]), 0.0);  // nothing to scatter or absorb
     EXPECT_EQ(double(j["radiance"][i]), 0.0);
   }
+  // A scene point in a vacuum is seen as it is.
+  const json scene = probe_json("--params " + shell_quote(dir_ + "/vacuum.json") +
+                                " --wavelengths 500,600 --distance 3000 --scene-colour 7,8,9");
+  expect_scene_keys(scene, 2);
+  expect_rgb_near(rgb_of(scene["composited_srgb_linear"]), glm::dvec3(7.0, 8.0, 9.0));
 }
 
 TEST_F(CliProbe, BadInputExitsWith2) {
@@ -158,6 +260,18 @@ TEST_F(CliProbe, BadInputExitsWith2) {
       {"--view-zenith 181", "--view-zenith"},
       {"--sun-zenith abc", "--sun-zenith"},
       {"--altitude -5", "--altitude"},
+      {"--distance -1", "--distance"},
+      {"--distance 2e9", "--distance"},
+      {"--distance abc", "--distance"},
+      {"--distance nan", "--distance"},
+      {"--scene-colour 1,2,3", "--distance"},
+      {"--distance 10 --scene-colour 1,2", "R,G,B"},
+      {"--distance 10 --scene-colour 1,2,3,4", "--scene-colour"},
+      {"--distance 10 --scene-colour 1,-2,3", "--scene-colour"},
+      {"--distance 10 --scene-colour a,b,c", "--scene-colour"},
+      {"--distance 10 --scene-colour 1,,3", "--scene-colour"},
+      {"--distance 10 --scene-colour 1,2,inf", "--scene-colour"},
+      {"--distance 10 --scene-colour ''", "--scene-colour"},
   };
   for (const auto& [args, message] : cases) {
     const CommandResult r = probe(args);

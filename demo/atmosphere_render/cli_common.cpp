@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "atmosphere/spectrum.h"
@@ -30,6 +31,29 @@ std::string trim(const std::string& text) {
   if (begin == std::string::npos) return "";
   const size_t end = text.find_last_not_of(" \t");
   return text.substr(begin, end - begin + 1);
+}
+
+// The comma-separated items of `text`, each trimmed (empty items kept, so that
+// "1,,2" is caught as a missing number).
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = text.find(',', begin);
+    items.push_back(
+        trim(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
+    if (comma == std::string::npos) return items;
+    begin = comma + 1;
+  }
+}
+
+// A finite decimal number filling the whole item, or nothing.
+std::optional<double> parse_number(const std::string& item) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(item.c_str(), &end);
+  if (item.empty() || *end != '\0' || errno != 0 || !std::isfinite(value)) return std::nullopt;
+  return value;
 }
 
 }  // namespace
@@ -104,29 +128,37 @@ Result<std::vector<double>> parse_wavelength_list(const std::string& text,
       format_number(atmosphere::kMinWavelengthNm) + ", " +
       format_number(atmosphere::kMaxWavelengthNm) + "], e.g. 400,550,700";
   std::vector<double> out;
-  size_t begin = 0;
-  while (true) {
-    const size_t comma = text.find(',', begin);
-    const std::string item =
-        trim(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || errno != 0 || !std::isfinite(value)) {
-      return Error{flag + ": '" + item + "' in '" + text + "' is not a number" + valid};
+  for (const std::string& item : split_list(text)) {
+    const std::optional<double> value = parse_number(item);
+    if (!value) return Error{flag + ": '" + item + "' in '" + text + "' is not a number" + valid};
+    if (*value < atmosphere::kMinWavelengthNm || *value > atmosphere::kMaxWavelengthNm) {
+      return Error{flag + ": " + format_number(*value) + " nm is out of range" + valid};
     }
-    if (value < atmosphere::kMinWavelengthNm || value > atmosphere::kMaxWavelengthNm) {
-      return Error{flag + ": " + format_number(value) + " nm is out of range" + valid};
-    }
-    if (!out.empty() && value <= out.back()) {
-      return Error{flag + ": " + format_number(value) + " nm does not follow " +
+    if (!out.empty() && *value <= out.back()) {
+      return Error{flag + ": " + format_number(*value) + " nm does not follow " +
                    format_number(out.back()) + " nm" + valid};
     }
-    out.push_back(value);
-    if (comma == std::string::npos) break;
-    begin = comma + 1;
+    out.push_back(*value);
   }
   return out;
+}
+
+Result<glm::dvec3> parse_linear_srgb(const std::string& text, const std::string& flag) {
+  const std::string valid =
+      "; expected R,G,B: three comma-separated finite numbers >= 0 (linear sRGB, cd m^-2), "
+      "e.g. 100,80,60";
+  std::vector<double> values;
+  for (const std::string& item : split_list(text)) {
+    const std::optional<double> value = parse_number(item);
+    if (!value) return Error{flag + ": '" + item + "' in '" + text + "' is not a number" + valid};
+    if (*value < 0.0) return Error{flag + ": " + format_number(*value) + " is negative" + valid};
+    values.push_back(*value + 0.0);  // -0 as +0
+  }
+  if (values.size() != 3) {
+    return Error{flag + ": '" + text + "' has " + std::to_string(values.size()) + " values" +
+                 valid};
+  }
+  return glm::dvec3(values[0], values[1], values[2]);
 }
 
 Status check_range(const std::string& flag, double value, double lo, double hi,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,10 @@ atmosphere::Result<Size> parse_size(const std::string& text, const std::string& 
 // increasing, at least one.
 atmosphere::Result<std::vector<double>> parse_wavelength_list(const std::string& text,
                                                               const std::string& flag);
+
+// "R,G,B": exactly three comma-separated finite numbers, each >= 0 (a linear sRGB
+// colour in cd m^-2).
+atmosphere::Result<glm::dvec3> parse_linear_srgb(const std::string& text, const std::string& flag);
 
 // `value` must be finite and in [lo, hi]; the message names the flag and unit.
 atmosphere::Status check_range(const std::string& flag, double value, double lo, double hi,
