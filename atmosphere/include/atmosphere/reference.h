@@ -53,8 +53,8 @@ struct RayResult {
 // A scene point seen along a view ray: what a depth buffer and a colour buffer
 // hold for one pixel.
 struct ScenePoint {
-  double distance_m;  // from the camera along the (unit) view ray, m, >= 0
-  glm::dvec3 colour;  // the point's own radiance as linear sRGB, cd m^-2, each >= 0
+  double distance_m = 0.0;  // from the camera along the (unit) view ray, m, >= 0
+  glm::dvec3 colour{0.0};   // the point's own radiance as linear sRGB, cd m^-2, each >= 0
 };
 // The scene point that the ray from planet-centred `position_m` along unit
 // `direction` meets, or nothing (the sky). render() calls it from several
@@ -64,10 +64,10 @@ using Scene = std::function<std::optional<ScenePoint>(const glm::dvec3& position
 
 // A scene point seen through a segment's air and fog, in linear sRGB (cd m^-2).
 struct CompositedPoint {
-  glm::dvec3 transmittance_srgb;  // T: the segment's transmittance as it acts on sRGB, [0, 1]
-  glm::dvec3 inscatter_srgb;      // S: the segment's in-scattered radiance, cd m^-2
-  double fog_factor;              // f of a GL fog mode, [0, 1]; 1 without one
-  glm::dvec3 srgb;                // f (T C + S) + (1 - f) C_fog, cd m^-2
+  glm::dvec3 transmittance_srgb{1.0};  // T: the segment's transmittance as it acts on sRGB, [0, 1]
+  glm::dvec3 inscatter_srgb{0.0};      // S: the segment's in-scattered radiance, cd m^-2
+  double fog_factor = 1.0;             // f of a GL fog mode, [0, 1]; 1 without one
+  glm::dvec3 srgb{0.0};                // f (T C + S) + (1 - f) C_fog, cd m^-2
 };
 
 struct ReferenceCost {
