@@ -197,12 +197,17 @@ TEST(ReferenceFog, StartDistanceAndMaxOpacityBoundTheFog) {
       const double t = std::exp(-k[i] * depth);
       const double bound = rising_piece_bound(
           [&](double s) { return k[i] * q * std::exp(-k[i] * s); }, 0.0, depth, kViewSamples);
-      EXPECT_NEAR(ray.transmittance[i], t, kRounding * t) << "d " << d << " i " << i;
+      // The fog column is the root-find's K to its tolerance (n eps K) plus the
+      // view sum's rounding (n eps): T is good to T tau 2 n eps.
+      EXPECT_NEAR(ray.transmittance[i], t, 2.0 * kRounding * k[i] * depth * t) << "d " << d;
       EXPECT_NEAR(ray.radiance[i], q * (1.0 - t), bound + kRounding * q) << "d " << d;
     }
   }
-  // The fog's opacity at its largest extinction is max_opacity.
-  EXPECT_NEAR(1.0 - whole.transmittance[0], fog.max_opacity, kRounding);
+  // The fog's opacity at its largest extinction is max_opacity (to the same
+  // T tau 2 n eps, with tau = -ln(1 - max_opacity)).
+  const double t_max = 1.0 - fog.max_opacity;
+  EXPECT_NEAR(1.0 - whole.transmittance[0], fog.max_opacity,
+              2.0 * kRounding * -std::log(t_max) * t_max);
 }
 
 TEST(ReferenceFog, HeightFogTransmittanceOfAVerticalSegment) {
