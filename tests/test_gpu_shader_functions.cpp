@@ -320,8 +320,8 @@ class GpuShaderFunctions : public ::testing::Test {
         if (diff > rel * std::abs(e) + abs_tol[c] && ++failures <= 5) {
           ADD_FAILURE() << name << " input " << i << " (r " << inputs_->a[4 * i] << ", mu "
                         << inputs_->a[4 * i + 1] << ", mu_s " << inputs_->a[4 * i + 2] << ", nu "
-                        << inputs_->a[4 * i + 3] << ", d " << inputs_->b[4 * i] << ") channel "
-                        << c << ": gpu " << g << " cpu " << e;
+                        << inputs_->a[4 * i + 3] << ", d " << inputs_->b[4 * i] << ") channel " << c
+                        << ": gpu " << g << " cpu " << e;
         }
       }
     }

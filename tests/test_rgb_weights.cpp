@@ -27,8 +27,8 @@
 #include "atmosphere/image_compare.h"
 #include "atmosphere/params.h"
 #include "atmosphere/reference.h"
-#include "atmosphere/rgb_weights.h"
 #include "atmosphere/renderer.h"
+#include "atmosphere/rgb_weights.h"
 #include "atmosphere/spectrum.h"
 #include "atmosphere/units.h"
 

@@ -18,9 +18,9 @@
 #include "atmosphere/phase.h"
 #include "atmosphere/profile.h"
 #include "atmosphere/renderer.h"
-#include "transmittance_table.h"
 #include "atmosphere/units.h"
 #include "support/shader_test_functions.h"
+#include "transmittance_table.h"
 
 namespace atmosphere {
 namespace {
@@ -400,10 +400,9 @@ struct TableFixture {
   sh::sampler2DArray sampler;
   TableFixture() {
     table = build_transmittance_table(earth_preset(), rgb_wavelengths_nm()).value();
-    uniforms =
-        make_atmosphere_uniforms(earth_preset(), rgb_wavelengths_nm(),
-                                 spectrum_to_xyz_weights(rgb_wavelengths_nm()), table.width,
-                                 table.height);
+    uniforms = make_atmosphere_uniforms(earth_preset(), rgb_wavelengths_nm(),
+                                        spectrum_to_xyz_weights(rgb_wavelengths_nm()), table.width,
+                                        table.height);
     atmosphere = uniforms.atmosphere;
     band = uniforms.bands[0];
     sampler = {table.data.data(), table.width, table.height, table.layers};

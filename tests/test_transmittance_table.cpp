@@ -8,8 +8,8 @@
 
 #include "atmosphere/params.h"
 #include "atmosphere/renderer.h"
-#include "transmittance_table.h"
 #include "support/transmittance_error.h"
+#include "transmittance_table.h"
 
 namespace atmosphere {
 namespace {

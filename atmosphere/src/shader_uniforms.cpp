@@ -89,8 +89,8 @@ shader::FogParameters make_fog_parameters(const AtmosphereParams& params) {
   return f;
 }
 
-std::vector<shader::AtmosphereBand> make_atmosphere_bands(const AtmosphereParams& params,
-                                                          const std::vector<double>& wavelengths_nm) {
+std::vector<shader::AtmosphereBand> make_atmosphere_bands(
+    const AtmosphereParams& params, const std::vector<double>& wavelengths_nm) {
   const SampledAtmosphere s = sample_atmosphere(params, wavelengths_nm);
   std::vector<shader::AtmosphereBand> bands(
       static_cast<std::size_t>(band_count(static_cast<int>(wavelengths_nm.size()))),
@@ -138,8 +138,8 @@ shader::AtmosphereUniforms make_atmosphere_uniforms(const AtmosphereParams& para
   shader::AtmosphereUniforms u{};
   const std::vector<shader::AtmosphereBand> bands = make_atmosphere_bands(params, wavelengths_nm);
   const std::vector<shader::BandColour> colours = make_band_colours(xyz_weights);
-  u.atmosphere = make_atmosphere_parameters(params, static_cast<int>(bands.size()), table_width,
-                                            table_height);
+  u.atmosphere =
+      make_atmosphere_parameters(params, static_cast<int>(bands.size()), table_width, table_height);
   u.fog = make_fog_parameters(params);
   // Callers keep to kMaxBands bands (ColourSettings::kMaxWavelengths); the
   // copy never writes past the arrays either way.

@@ -31,8 +31,8 @@ shader::AtmosphereParameters make_atmosphere_parameters(const AtmosphereParams& 
 shader::FogParameters make_fog_parameters(const AtmosphereParams& params);
 
 // The coefficients of `params` at `wavelengths_nm` (1 .. 4 kMaxBands of them).
-std::vector<shader::AtmosphereBand> make_atmosphere_bands(const AtmosphereParams& params,
-                                                          const std::vector<double>& wavelengths_nm);
+std::vector<shader::AtmosphereBand> make_atmosphere_bands(
+    const AtmosphereParams& params, const std::vector<double>& wavelengths_nm);
 
 // The colour weights of samples whose XYZ weights are `xyz_weights` (colour.h).
 std::vector<shader::BandColour> make_band_colours(const std::vector<glm::dvec3>& xyz_weights);

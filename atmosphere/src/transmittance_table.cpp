@@ -161,13 +161,13 @@ Result<TransmittanceTableCache::Lookup> TransmittanceTableCache::get(
   // precision give the same table, and are not a change.
   std::vector<double> key;
   if (validate(params).ok()) {
-    const std::vector<shader::AtmosphereBand> bands =
-        make_atmosphere_bands(params, wavelengths_nm);
+    const std::vector<shader::AtmosphereBand> bands = make_atmosphere_bands(params, wavelengths_nm);
     const shader::AtmosphereParameters a = make_atmosphere_parameters(
         params, static_cast<int>(bands.size()), options.width, options.height);
     key = {a.bottom_radius, a.top_radius, static_cast<double>(options.width),
            static_cast<double>(options.height), static_cast<double>(options.samples)};
-    for (const shader::DensityProfile* p : {&a.rayleigh_density, &a.mie_density, &a.ozone_density}) {
+    for (const shader::DensityProfile* p :
+         {&a.rayleigh_density, &a.mie_density, &a.ozone_density}) {
       key.insert(key.end(),
                  {static_cast<double>(p->type), p->scale_height, p->center, p->half_width});
     }

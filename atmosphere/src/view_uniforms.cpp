@@ -64,8 +64,8 @@ shader::ViewParameters make_view_parameters(double bottom_radius_m, const SceneV
   v.view_to_world = glm::mat4(view_to_world);
   // The eye looks down its -z axis.
   v.forward = row(glm::normalize(-glm::dvec3(view_to_world[2])));
-  v.image = glm::vec4(static_cast<float>(viewport.width), static_cast<float>(viewport.height),
-                      0.0f, 0.0f);
+  v.image = glm::vec4(static_cast<float>(viewport.width), static_cast<float>(viewport.height), 0.0f,
+                      0.0f);
   const glm::dvec3 position = camera_planet_position(view, bottom_radius_m);
   const double altitude =
       view.planet_centre ? glm::length(position) - bottom_radius_m : view.camera_altitude_m;

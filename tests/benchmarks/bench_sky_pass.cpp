@@ -23,10 +23,10 @@
 #include "atmosphere/headless.h"
 #include "atmosphere/params.h"
 #include "atmosphere/renderer.h"
-#include "transmittance_table.h"
 #include "atmosphere/units.h"
 #include "gl/core/gl_api.h"
 #include "gl/core/gl_program.h"
+#include "transmittance_table.h"
 
 namespace {
 

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "atmosphere/params.h"
-#include "shader_uniforms.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/spectrum.h"
-#include "transmittance_table.h"
+#include "shader_uniforms.h"
 #include "support/transmittance_error.h"
+#include "transmittance_table.h"
 
 namespace {
 

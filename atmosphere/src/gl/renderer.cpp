@@ -180,7 +180,7 @@ void set_composite_options(shader::ViewParameters& v, const CompositeOptions& op
   v.shadow_samples = options.shadow_samples;
   v.shadow_march = options.shadow == ShadowMode::kShadowMarch ? 1 : 0;
   v.output_mode = shader::kOutputLinear;
-  v.scene_depth = scene == SceneDepth::kDistanceTexture ? shader::kSceneDistance
+  v.scene_depth = scene == SceneDepth::kDistanceTexture  ? shader::kSceneDistance
                   : depth == DepthConvention::kReversedZ ? shader::kSceneDepthReversed
                                                          : shader::kSceneDepthStandard;
 }
@@ -244,8 +244,7 @@ struct SkyRenderer::Impl {
     report.wavelengths = previous.wavelengths;
   }
 
-  Status draw_sky(const shader::ViewParameters& view, const DrawTarget& target,
-                  GLenum depth_func) {
+  Status draw_sky(const shader::ViewParameters& view, const DrawTarget& target, GLenum depth_func) {
     if (Status s = update(false); !s) return s;
     atmosphere->upload_view(view);
     sky->draw(*atmosphere, vertex_array.get(), target, depth_func);
@@ -275,9 +274,8 @@ Result<SkyRenderer> SkyRenderer::create(const GlProcLoader& loader,
   api->GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &units);
   if (options.texture_unit < 0 || options.texture_unit + 1 >= units) {
     return Error{"atmosphere renderer: options.texture_unit = " +
-                 std::to_string(options.texture_unit) +
-                 " is outside this context's 0.." + std::to_string(units - 2) +
-                 " (the renderer uses that unit and the next)"};
+                 std::to_string(options.texture_unit) + " is outside this context's 0.." +
+                 std::to_string(units - 2) + " (the renderer uses that unit and the next)"};
   }
   GLint bindings = 0;
   api->GetIntegerv(GL_MAX_UNIFORM_BUFFER_BINDINGS, &bindings);

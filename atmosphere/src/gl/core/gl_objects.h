@@ -14,7 +14,8 @@ class GlName {
   using Deleter = void (*)(const GlApi& gl, GLuint name);
 
   GlName() = default;
-  GlName(const GlApi& gl, GLuint name, Deleter deleter) : gl_(&gl), name_(name), deleter_(deleter) {}
+  GlName(const GlApi& gl, GLuint name, Deleter deleter)
+      : gl_(&gl), name_(name), deleter_(deleter) {}
   GlName(GlName&& other) noexcept { *this = std::move(other); }
   GlName& operator=(GlName&& other) noexcept;
   GlName(const GlName&) = delete;

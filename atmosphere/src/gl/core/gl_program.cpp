@@ -115,7 +115,8 @@ Result<AssembledShader> assemble_shader(const ShaderSource& source) {
   for (std::string l; std::getline(in, l);) rest += l + "\n";
   std::set<std::string> included;
   std::ostringstream body;
-  if (Status s = splice_includes(source, source.name, rest, 0, line_number + 1, included, out, body);
+  if (Status s =
+          splice_includes(source, source.name, rest, 0, line_number + 1, included, out, body);
       !s) {
     return Error{s.message()};
   }

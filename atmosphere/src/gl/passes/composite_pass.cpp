@@ -5,7 +5,7 @@
 namespace atmosphere::gl {
 
 Result<CompositePass> CompositePass::create(const GlApi& gl, const PassBindings& bindings,
-                               const PassVariant& variant) {
+                                            const PassVariant& variant) {
   Result<GlName> program = build_full_screen_program(
       gl, "composite.frag.glsl", variant, bindings,
       {{"u_transmittance", bindings.texture_unit}, {"u_scene_depth", bindings.texture_unit + 1}});

@@ -12,7 +12,7 @@ namespace atmosphere::gl {
 class CompositePass {
  public:
   static Result<CompositePass> create(const GlApi& gl, const PassBindings& bindings,
-                           const PassVariant& variant);
+                                      const PassVariant& variant);
   const PassVariant& variant() const { return variant_; }
 
   // Composites into `target` with the view block already uploaded; the scene

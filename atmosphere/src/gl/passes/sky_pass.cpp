@@ -3,9 +3,9 @@
 namespace atmosphere::gl {
 
 Result<SkyPass> SkyPass::create(const GlApi& gl, const PassBindings& bindings,
-                               const PassVariant& variant) {
-  Result<GlName> program =
-      build_full_screen_program(gl, "sky.frag.glsl", variant, bindings, {{"u_transmittance", bindings.texture_unit}});
+                                const PassVariant& variant) {
+  Result<GlName> program = build_full_screen_program(gl, "sky.frag.glsl", variant, bindings,
+                                                     {{"u_transmittance", bindings.texture_unit}});
   if (!program) return Error{program.message()};
   SkyPass pass(gl, bindings, std::move(program).value());
   pass.variant_ = variant;

@@ -11,7 +11,7 @@ namespace atmosphere::gl {
 class SkyPass {
  public:
   static Result<SkyPass> create(const GlApi& gl, const PassBindings& bindings,
-                           const PassVariant& variant);
+                                const PassVariant& variant);
   const PassVariant& variant() const { return variant_; }
 
   // Draws into `target` with the view block already uploaded. `depth_func`: 0
