@@ -74,7 +74,7 @@ const TestSet& test_set(const std::string& name) {
   }
   ReferenceOptions options;
   options.wavelengths_nm = set.wavelengths_nm;
-  options.view_samples = 64;  // the fit trains at 32 / 16
+  options.view_samples = 64;  // the fit trains on the march, at 32
   options.shadow_samples = 32;
   const ReferenceIntegrator reference(params, options);
   const std::vector<glm::dvec3> xyz_weights = spectrum_to_xyz_weights(uniform_wavelengths(48));
@@ -234,13 +234,12 @@ TEST(RgbWeights, FittedWeightsMatchTheFullSpectrumWithinTheMeasuredError) {
   }
 }
 
-// The statistics with weights trained at half the quadrature (16 view / 8 shadow
-// samples) stay within 15% of the default's (or within 0.05% luminance / 0.1 dE00
+// The statistics with weights trained at half the march's intervals (16) stay
+// within 15% of the default's (or within 0.05% luminance / 0.1 dE00
 // where they are that small): what the bounds' margin is derived from.
 TEST(RgbWeights, FitIsInsensitiveToItsTrainingQuadrature) {
   SkyColourFitOptions coarse;
   coarse.view_samples = 16;
-  coarse.shadow_samples = 8;
   const std::vector<double> rgb = rgb_wavelengths_nm();
   double largest = 0.0;  // relative change, where above the floors
   for (const char* name : {"earth", "earth-hazy", "earth-rayleigh-only"}) {

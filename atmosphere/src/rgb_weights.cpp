@@ -7,8 +7,8 @@
 
 #include "atmosphere/camera.h"
 #include "atmosphere/colour.h"
-#include "atmosphere/reference.h"
 #include "atmosphere/units.h"
+#include "marched_spectra.h"
 
 namespace atmosphere {
 
@@ -58,50 +58,43 @@ SkyColourFit fit_sky_xyz_weights(const AtmosphereParams& params,
   const std::vector<double>& full = options.reference_wavelengths_nm;
   const std::vector<glm::dvec3> full_weights = spectrum_to_xyz_weights(full);
 
-  // One trace gives both: the reference wavelengths, then those of the fit that
-  // are not among them.
-  ReferenceOptions reference_options;
-  reference_options.wavelengths_nm = full;
+  // One march gives both: the full spectrum's wavelengths, then those of the
+  // fit that are not among them.
+  std::vector<double> marched = full;
   std::vector<size_t> sample_index(n);
   for (size_t i = 0; i < n; ++i) {
     const auto found = std::find(full.begin(), full.end(), wavelengths_nm[i]);
     if (found != full.end()) {
       sample_index[i] = static_cast<size_t>(found - full.begin());
     } else {
-      sample_index[i] = reference_options.wavelengths_nm.size();
-      reference_options.wavelengths_nm.push_back(wavelengths_nm[i]);
+      sample_index[i] = marched.size();
+      marched.push_back(wavelengths_nm[i]);
     }
   }
-  reference_options.view_samples = options.view_samples;
-  reference_options.shadow_samples = options.shadow_samples;
-  reference_options.threads = 1;
-  const ReferenceIntegrator reference(params, reference_options);
+  MarchedSpectraOptions march_options;
+  march_options.view_samples = options.view_samples;
+  const MarchedSpectra spectra_of(params, marched, march_options);
 
   // Training spectra, kept with their luminance until the darkest are known.
   std::vector<std::vector<double>> spectra;
   std::vector<bool> is_sun_disk;
   for (double altitude : options.altitudes_m) {
-    const glm::dvec3 position(0.0, 0.0, params.bottom_radius_m + altitude);
     for (double elevation : options.sun_elevations_deg) {
       const glm::dvec3 sun = direction_from_angles(elevation * kPi / 180.0, 0.0);
       for (int e = 0; e < options.view_elevations; ++e) {
         const double view_elevation = kPi * ((e + 0.5) / options.view_elevations - 0.5);
         for (int a = 0; a < options.view_azimuths; ++a) {
           const double view_azimuth = kPi * (a + 0.5) / options.view_azimuths;
-          const RayResult ray =
-              reference.trace(position, direction_from_angles(view_elevation, view_azimuth), sun);
-          spectra.push_back(ray.radiance);
+          spectra.push_back(spectra_of.radiance(
+              altitude, direction_from_angles(view_elevation, view_azimuth), sun, false));
           is_sun_disk.push_back(false);
         }
       }
-      const RayResult ray = reference.trace(position, sun, sun);
-      // The sun disk, where the sun is above the camera's horizon.
-      if (std::none_of(ray.sun_radiance.begin(), ray.sun_radiance.end(),
-                       [](double x) { return x > 0.0; })) {
-        continue;
-      }
-      std::vector<double> disk = ray.radiance;
-      for (size_t i = 0; i < disk.size(); ++i) disk[i] += ray.sun_radiance[i];
+      // The sun disk, where the sun is above the camera's horizon (the disk adds
+      // to the sky there).
+      const std::vector<double> sky = spectra_of.radiance(altitude, sun, sun, false);
+      std::vector<double> disk = spectra_of.radiance(altitude, sun, sun, true);
+      if (disk == sky) continue;
       spectra.push_back(std::move(disk));
       is_sun_disk.push_back(true);
     }

@@ -29,6 +29,7 @@ namespace {  // NOLINT(google-build-namespaces): see above
 #include "shaders/shared/march.glsl"
 #include "shaders/shared/media.glsl"
 #include "shaders/shared/transmittance.glsl"
+#include "shaders/shared/view_ray.glsl"
 #pragma GCC diagnostic pop
 
 }  // namespace

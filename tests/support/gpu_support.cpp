@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "atmosphere/units.h"
+#include "gl/core/gl_api.h"
 
 namespace atmosphere::testing {
 
@@ -35,6 +36,40 @@ Result<Image> render_view(SkyRenderer& renderer, const SkyView& view, const Draw
   if (Status s = renderer.draw(view, target->draw_target(), options); !s) {
     return Error{s.message()};
   }
+  return target->read();
+}
+
+Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& view,
+                                       double distance_m, const glm::dvec3& colour,
+                                       const CompositeOptions& options) {
+  HeadlessContext& context = shared_context();
+  Result<gl::GlApi> api = gl::GlApi::load(context.loader());
+  if (!api) return Error{api.message()};
+  const gl::GlApi& gl = *api;
+  const int w = view.camera.width;
+  const int h = view.camera.height;
+  Result<OffscreenTarget> target = OffscreenTarget::create(context.loader(), w, h);
+  if (!target) return Error{target.message()};
+  GLint previous = 0;
+  gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target->framebuffer());
+  gl.ClearColor(static_cast<float>(colour.r), static_cast<float>(colour.g),
+                static_cast<float>(colour.b), 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previous));
+  const std::vector<float> distances(static_cast<size_t>(w) * static_cast<size_t>(h),
+                                     static_cast<float>(distance_m));
+  GLuint texture = 0;
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, w, h, 0, GL_RED, GL_FLOAT, distances.data());
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  CompositeTarget composite{
+      target->framebuffer(), {0, 0, w, h}, texture, SceneDepth::kDistanceTexture};
+  const Status drawn = renderer.composite(view, composite, options);
+  gl.DeleteTextures(1, &texture);
+  if (!drawn) return Error{drawn.message()};
   return target->read();
 }
 

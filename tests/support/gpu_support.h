@@ -2,6 +2,7 @@
 // into an offscreen float target and reading it back.
 #pragma once
 
+#include <glm/vec3.hpp>
 #include <string>
 
 #include "atmosphere/headless.h"
@@ -19,6 +20,14 @@ HeadlessContext& shared_context();
 // to `clear_value`), reads it back.
 Result<Image> render_view(SkyRenderer& renderer, const SkyView& view,
                           const DrawOptions& options = {}, float clear_value = 0.0f);
+
+// The test scene through the public API, as an engine would composite it: the
+// camera's image cleared to `colour` (linear sRGB, cd m^-2; alpha 1), every
+// pixel's scene point at `distance_m` along its view ray (a GL_R32F distance
+// texture), then renderer.composite(); read back: T colour + S per pixel.
+Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& view,
+                                       double distance_m, const glm::dvec3& colour,
+                                       const CompositeOptions& options = {});
 
 // A view with the given camera model and size.
 SkyView make_view(CameraModel model, int width, int height, double altitude_m,

@@ -9,9 +9,10 @@
 // arbitrary spectra: every one is the solar spectrum times a smooth factor made of
 // the atmosphere's own scattering and extinction spectra, so a linear map fitted
 // to the spectra the atmosphere produces does much better. The fit: over a set of
-// training spectra L_t (sky, ground and the sun disk, from the double-precision
-// reference integrator at a coarse quadrature, over altitudes, sun elevations and
-// view directions) it minimises
+// training spectra L_t (sky, ground and the sun disk, from the renderer's own
+// march run on the CPU at the full spectrum's wavelengths, marched_spectra.h, over
+// altitudes, sun elevations and view directions; not the reference integrator,
+// which the renderer never runs) it minimises
 //
 //   sum_t | (sum_i w_i L_t(lambda_i) - XYZ_t) / Y_t |
 //
@@ -70,10 +71,9 @@ struct SkyColourFitOptions {
                                             12.0, 25.0, 45.0, 70.0, 90.0};
   int view_elevations = 9;
   int view_azimuths = 4;
-  // The reference integrator's quadrature for the training spectra: their shapes
-  // matter, not their last digit (halving both moves the measured errors by ~10%).
+  // Intervals of the march along each training ray: the spectra's shapes
+  // matter, not their last digit.
   int view_samples = 32;
-  int shadow_samples = 16;
   // Spectra darker than this fraction of the brightest training sky spectrum
   // (deep in the planet's shadow) are left out.
   double min_relative_luminance = 1e-7;
