@@ -10,6 +10,7 @@
 #include <cstring>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "atmosphere/colour.h"
 #include "atmosphere/headless.h"
@@ -189,7 +190,7 @@ TEST(GpuContext, TwoContextsRenderTheSameSky) {
 
 // Every piece of state renderer.h lists is set to a non-default value, a draw is
 // made, and each is read back unchanged.
-TEST(GpuContext, DrawRestoresTheGlStateItTouches) {
+TEST(GpuContext, DrawAndCompositeRestoreTheGlStateTheyTouch) {
   HeadlessContext& context = shared_context();
   Result<gl::GlApi> loaded = gl::GlApi::load(context.loader());
   ASSERT_TRUE(loaded.ok());
@@ -238,12 +239,66 @@ TEST(GpuContext, DrawRestoresTheGlStateItTouches) {
                             GL_FRAMEBUFFER_SRGB};
   for (GLenum e : enabled) gl.Enable(e);
   gl.Disable(GL_MULTISAMPLE);
+  // What the composite and the scene view's sky change besides: unit 3 (the
+  // renderer's T + 1), the uniform buffer bindings, blending and depth state.
+  GLuint ubo[2] = {}, tex_unit3 = 0, sampler3 = 0, distance_texture = 0;
+  gl.GenBuffers(2, ubo);
+  gl.GenTextures(1, &tex_unit3);
+  gl.GenSamplers(1, &sampler3);
+  for (GLuint b : ubo) {
+    gl.BindBuffer(GL_UNIFORM_BUFFER, b);
+    gl.BufferData(GL_UNIFORM_BUFFER, 1024, nullptr, GL_STATIC_DRAW);
+  }
+  GLint alignment = 256;
+  gl.GetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+  gl.BindBufferRange(GL_UNIFORM_BUFFER, 0, ubo[0], alignment, 256);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, 1, ubo[1]);
+  gl.BindBuffer(GL_UNIFORM_BUFFER, ubo[1]);
+  gl.ActiveTexture(GL_TEXTURE3);
+  gl.BindTexture(GL_TEXTURE_2D, tex_unit3);
+  gl.BindSampler(3, sampler3);
+  gl.ActiveTexture(GL_TEXTURE5);
+  gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
+  gl.BlendEquationSeparate(GL_FUNC_SUBTRACT, GL_MAX);
+  gl.DepthFunc(GL_GREATER);
+  gl.DepthMask(GL_FALSE);
+  // A distance texture for the composite (made with the caller's unpack state
+  // reset, then restored to the caller's values above).
+  {
+    gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    const std::vector<float> distances(24 * 24, 2000.0f);
+    gl.GenTextures(1, &distance_texture);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, distance_texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 24, 24, 0, GL_RED, GL_FLOAT, distances.data());
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.ActiveTexture(GL_TEXTURE5);
+    gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, pbo);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 7);
+    gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 2);
+  }
+  SceneView scene;
+  scene.view = glm::lookAt(glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.1), glm::dvec3(0.0, 0.0, 1.0));
+  scene.projection = glm::perspective(1.0, 1.0, 1.0, 1e4);
+  scene.up = UpAxis::kPositiveZ;
+  scene.sun_direction = glm::normalize(glm::dvec3(1.0, 0.2, 0.3));
   ASSERT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
 
-  // Twice: the first builds the program and uploads the table (through the
+  // Twice: the first builds the programs and uploads the table (through the
   // unpack state the caller left), the second only draws.
   for (int i = 0; i < 2; ++i) {
     ASSERT_TRUE(renderer.value().draw(small_fisheye(), target->draw_target()).ok());
+    EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+    const CompositeTarget composite{
+        target->framebuffer(), {0, 0, 24, 24}, distance_texture, SceneDepth::kDistanceTexture};
+    const Status composited = renderer.value().composite(small_fisheye(), composite);
+    ASSERT_TRUE(composited.ok()) << composited.message();
+    EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+    ASSERT_TRUE(renderer.value().draw(scene, target->draw_target()).ok());
     EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
     auto get = [&](GLenum name) {
       GLint v = 0;
@@ -277,6 +332,31 @@ TEST(GpuContext, DrawRestoresTheGlStateItTouches) {
     for (GLenum e : enabled) EXPECT_TRUE(gl.IsEnabled(e)) << "capability 0x" << std::hex << e;
     EXPECT_FALSE(gl.IsEnabled(GL_MULTISAMPLE));
     EXPECT_FALSE(gl.IsEnabled(GL_STENCIL_TEST));
+    EXPECT_EQ(get(GL_UNIFORM_BUFFER_BINDING), static_cast<GLint>(ubo[1]));
+    GLint bound = 0;
+    GLint64 start = 0, size = 0;
+    gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &bound);
+    gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, 0, &start);
+    gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, 0, &size);
+    EXPECT_EQ(bound, static_cast<GLint>(ubo[0]));
+    EXPECT_EQ(start, alignment);
+    EXPECT_EQ(size, 256);
+    gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 1, &bound);
+    EXPECT_EQ(bound, static_cast<GLint>(ubo[1]));
+    gl.ActiveTexture(GL_TEXTURE3);
+    EXPECT_EQ(get(GL_TEXTURE_BINDING_2D), static_cast<GLint>(tex_unit3));
+    EXPECT_EQ(get(GL_SAMPLER_BINDING), static_cast<GLint>(sampler3));
+    gl.ActiveTexture(GL_TEXTURE5);
+    EXPECT_EQ(get(GL_BLEND_SRC_RGB), GL_SRC_ALPHA);
+    EXPECT_EQ(get(GL_BLEND_DST_RGB), GL_ONE_MINUS_SRC_ALPHA);
+    EXPECT_EQ(get(GL_BLEND_SRC_ALPHA), GL_ONE);
+    EXPECT_EQ(get(GL_BLEND_DST_ALPHA), GL_ZERO);
+    EXPECT_EQ(get(GL_BLEND_EQUATION_RGB), GL_FUNC_SUBTRACT);
+    EXPECT_EQ(get(GL_BLEND_EQUATION_ALPHA), GL_MAX);
+    EXPECT_EQ(get(GL_DEPTH_FUNC), GL_GREATER);
+    GLboolean depth_mask = GL_TRUE;
+    gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+    EXPECT_EQ(depth_mask, GL_FALSE);
   }
   // The sky went to the target, not to the caller's bound framebuffer.
   Result<Image> sky = target->read();
@@ -298,6 +378,17 @@ TEST(GpuContext, DrawRestoresTheGlStateItTouches) {
   gl.DeleteTextures(1, &tex_array);
   gl.DeleteTextures(1, &tex_other);
   gl.DeleteSamplers(1, &sampler);
+  gl.BindBuffer(GL_UNIFORM_BUFFER, 0);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, 0);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, 1, 0);
+  gl.DeleteBuffers(2, ubo);
+  gl.DeleteTextures(1, &tex_unit3);
+  gl.DeleteTextures(1, &distance_texture);
+  gl.DeleteSamplers(1, &sampler3);
+  gl.BlendFuncSeparate(GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
+  gl.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+  gl.DepthFunc(GL_LESS);
+  gl.DepthMask(GL_TRUE);
   for (GLenum e : enabled) gl.Disable(e);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -344,14 +435,35 @@ TEST(GpuContext, ReportSaysWhatWasRebuiltAndWhatWasSkipped) {
   EXPECT_FALSE(r.table_built || r.table_uploaded || r.program_built) << r.summary();
   EXPECT_TRUE(r.uniforms_uploaded);
 
+  // Nor does a fog: a GL mode is uniforms only; the fog medium is a program of
+  // its own (march.glsl's ATMOSPHERE_FOG_MEDIUM), still on the same table.
+  AtmosphereParams foggy = brighter;
+  foggy.fog = FogParams{};
+  foggy.fog->mode = FogMode::kExp;
+  foggy.fog->density_per_m = 1e-3;
+  ASSERT_TRUE(renderer.set_atmosphere(foggy).ok());
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  r = renderer.last_report();
+  EXPECT_FALSE(r.table_built || r.table_uploaded || r.program_built) << r.summary();
+  EXPECT_TRUE(r.uniforms_uploaded);
+  foggy.fog->mode = FogMode::kMedium;
+  foggy.fog->extinction_per_m = SpectrumSpec::constant(1e-3);
+  ASSERT_TRUE(renderer.set_atmosphere(foggy).ok());
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  r = renderer.last_report();
+  EXPECT_FALSE(r.table_built || r.table_uploaded) << r.summary();
+  EXPECT_TRUE(r.program_built && r.uniforms_uploaded) << r.summary();
+
   // The aerosols do: table rebuilt and uploaded.
   ASSERT_TRUE(renderer.set_atmosphere(earth_hazy_preset()).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
   EXPECT_TRUE(r.table_built && r.table_uploaded && r.uniforms_uploaded) << r.summary();
-  EXPECT_FALSE(r.program_built);
+  EXPECT_TRUE(r.program_built) << "the fog medium went: " << r.summary();
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  EXPECT_FALSE(renderer.last_report().program_built);
 
-  // Fewer bands: a new program and a new table.
+  // Fewer bands: a new program (the band count is compiled in) and a new table.
   ASSERT_TRUE(renderer.set_colour(ColourSettings::rgb()).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();

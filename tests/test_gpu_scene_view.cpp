@@ -31,8 +31,8 @@ using testing::shared_context;
 
 constexpr int kWidth = 40;
 constexpr int kHeight = 24;
-constexpr double kNear = 1.0;    // m
-constexpr double kFar = 1.0e5;   // m (the standard projection's far plane)
+constexpr double kNear = 1.0;   // m
+constexpr double kFar = 1.0e5;  // m (the standard projection's far plane)
 
 const gl::GlApi& gl() {
   static const gl::GlApi api = gl::GlApi::load(shared_context().loader()).value();
@@ -72,8 +72,8 @@ glm::dmat4 reversed_projection(const SkyView& sky) {
 SceneView scene_view_of(const SkyView& sky, DepthConvention depth) {
   SceneView v;
   v.view = view_matrix(sky);
-  v.projection = depth == DepthConvention::kReversedZ ? reversed_projection(sky)
-                                                      : standard_projection(sky);
+  v.projection =
+      depth == DepthConvention::kReversedZ ? reversed_projection(sky) : standard_projection(sky);
   v.depth = depth;
   v.up = UpAxis::kPositiveZ;
   v.camera_altitude_m = sky.altitude_m;
@@ -120,8 +120,8 @@ std::vector<float> depth_of_scene(const SceneView& view) {
           glm::normalize(glm::dvec3(p) / p.w) * (scene_distance(y) / view.metres_per_unit);
       const glm::dvec4 clip = view.projection * glm::dvec4(point, 1.0);
       const double z = clip.z / clip.w;
-      depth.push_back(static_cast<float>(view.depth == DepthConvention::kReversedZ ? z
-                                                                                    : 0.5 * z + 0.5));
+      depth.push_back(
+          static_cast<float>(view.depth == DepthConvention::kReversedZ ? z : 0.5 * z + 0.5));
     }
   }
   return depth;
@@ -165,8 +165,8 @@ struct SceneTargets {
 Image composite_scene(SkyRenderer& renderer, const SceneView& view) {
   SceneTargets t(OffscreenTarget::create(shared_context().loader(), kWidth, kHeight).value(),
                  depth_of_scene(view), 1500.0f);
-  const CompositeTarget target{t.colour.framebuffer(), {0, 0, kWidth, kHeight}, t.depth_texture,
-                               SceneDepth::kDepthTexture};
+  const CompositeTarget target{
+      t.colour.framebuffer(), {0, 0, kWidth, kHeight}, t.depth_texture, SceneDepth::kDepthTexture};
   EXPECT_TRUE(renderer.composite(view, target).ok());
   return t.colour.read().value();
 }
@@ -261,8 +261,8 @@ TEST(GpuSceneView, ReversedZAndStandardDepthGiveTheSameImage) {
       }
     }
   }
-  const double error = worst_decoded_distance_error(standard_view) +
-                       worst_decoded_distance_error(reversed_view);
+  const double error =
+      worst_decoded_distance_error(standard_view) + worst_decoded_distance_error(reversed_view);
   const double bound = steepest * error + 1e-5;
   std::printf("decoded distances: worst relative error %.2e; bound %.2e\n", error, bound);
   EXPECT_LT(max_relative_difference(reversed, standard), bound);
@@ -275,9 +275,9 @@ TEST(GpuSceneView, YUpAndZUpWorldsGiveTheSameImage) {
   SkyRenderer renderer = make_renderer();
   const SceneView z_up = scene_view_of(test_camera(), DepthConvention::kReversedZ);
   const SceneView y_upped = y_up(z_up);
-  EXPECT_LT(max_relative_difference(composite_scene(renderer, y_upped),
-                                    composite_scene(renderer, z_up)),
-            2e-5);
+  EXPECT_LT(
+      max_relative_difference(composite_scene(renderer, y_upped), composite_scene(renderer, z_up)),
+      2e-5);
   DrawOptions options;
   options.sun_disk = false;
   Result<OffscreenTarget> a = OffscreenTarget::create(shared_context().loader(), kWidth, kHeight);
@@ -340,7 +340,9 @@ TEST(GpuSceneView, SkyOnlyWhereTheDepthIsFarAndCompositeOnlyOnGeometry) {
         }
       }
     }
-    const CompositeTarget target{t.colour.framebuffer(), {0, 0, kWidth, kHeight}, t.depth_texture,
+    const CompositeTarget target{t.colour.framebuffer(),
+                                 {0, 0, kWidth, kHeight},
+                                 t.depth_texture,
                                  SceneDepth::kDepthTexture};
     ASSERT_TRUE(renderer.composite(view, target).ok());
     const Image after_composite = t.colour.read().value();
