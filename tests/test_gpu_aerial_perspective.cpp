@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -146,6 +147,30 @@ TEST(GpuAerialPerspective, GlFogModesMeetTheTargets) {
         EXPECT_LE(d.mean_relative_luminance_error, 0.01) << what;
         EXPECT_LE(d.p99_relative_luminance_error, 0.03) << what;
       }
+    }
+  }
+}
+
+// Without the aerial perspective the composite is the fixed-function fog
+// alone: f C + (1 - f) C_fog with f = exp(-density c), c the radial distance;
+// float rounding only (the exp: 2 kEps, the blend: a few).
+TEST(GpuAerialPerspective, WithoutAerialPerspectiveOnlyTheGlFogActs) {
+  AtmosphereParams params = earth_preset();
+  params.fog = load_fog_file(std::string(ATMOSPHERE_SOURCE_DIR) + "/presets/fog/exp.json").value();
+  Result<SkyRenderer> renderer = SkyRenderer::create(shared_context().loader());
+  ASSERT_TRUE(renderer.ok() && renderer.value().set_atmosphere(params).ok());
+  CompositeOptions options;
+  options.aerial_perspective = false;
+  const double distance = 700.0;
+  const SkyView view = make_view(CameraModel::kEquirect, 16, 8, 500.0, 20.0);
+  Result<Image> image =
+      composite_distance_scene(renderer.value(), view, distance, kSceneColour, options);
+  ASSERT_TRUE(image.ok()) << image.message();
+  const double f = std::exp(-params.fog->density_per_m * distance);
+  for (const glm::vec4& p : image->pixels) {
+    for (int c = 0; c < 3; ++c) {
+      const double expected = f * kSceneColour[c] + (1.0 - f) * params.fog->colour[c];
+      EXPECT_NEAR(p[c], expected, 1e-6 * expected);
     }
   }
 }

@@ -170,7 +170,8 @@ class GpuShaderFunctions : public ::testing::Test {
     // One band, the RGB mode's (ATMOSPHERE_BANDS is the passes' compile-time band
     // count), and the fog medium tested at run time, for all the atmospheres.
     const std::vector<std::string> defines = {
-        "ATMOSPHERE_BANDS 1", "ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)"};
+        "ATMOSPHERE_BANDS 1", "ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)",
+        "ATMOSPHERE_AERIAL_PERSPECTIVE (u_view.aerial_perspective != 0)"};
     gl::ShaderSource fragment{"functions_test.frag.glsl", kTestShader, defines,
                               gl::embedded_shader_files()};
     fragment.includes["shader_test_functions.glsl"] =
@@ -207,6 +208,7 @@ class GpuShaderFunctions : public ::testing::Test {
     v.shadow_march = f == 16 ? 1 : 0;
     v.sun_disk = 1;
     v.ground = 1;
+    v.aerial_perspective = 1;
     return v;
   }
 

@@ -22,6 +22,7 @@ shader::ViewParameters base(const ViewportRect& viewport) {
   v.metres_per_unit = 1.0f;
   v.near_depth = -1.0f;
   v.far_depth = 1.0f;
+  v.aerial_perspective = 1;
   return v;
 }
 

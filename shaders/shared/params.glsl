@@ -170,6 +170,12 @@ struct ViewParameters {
   float metres_per_unit;  // kCameraMatrices: metres per world unit
   float near_depth;       // kCameraMatrices: NDC z of the near plane (-1, or 1 reversed)
   float far_depth;        // NDC z of the far plane (1, or 0 reversed), where the sky is drawn
+  // The composite: 1 marches the atmosphere (and a fog medium) to each scene
+  // point; 0 leaves T = 1, S = 0, so that only a GL fog mode acts.
+  int aerial_perspective;
+  int unused0;
+  int unused1;
+  int unused2;
 };
 
 // The two blocks, u_atmosphere (AtmosphereUniforms) and u_view (ViewParameters),

@@ -10,6 +10,13 @@
 #include "fog.glsl"
 #include "march.glsl"
 
+// Whether the composite marches the atmosphere: as ATMOSPHERE_FOG_MEDIUM
+// (march.glsl), a constant the GPU pass is compiled with, and on the CPU the
+// view's flag.
+#ifdef ATMOSPHERE_CPP
+#define ATMOSPHERE_AERIAL_PERSPECTIVE (u_view.aerial_perspective != 0)
+#endif
+
 // The ray from a camera at `camera` (xyz: relative to the planet's centre, m; w:
 // its exact altitude) along the unit `direction`, the sun toward the unit
 // `sun`, all in one frame.
@@ -105,13 +112,14 @@ vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittanc
 // becomes transmittance * C + inscatter (linear sRGB, cd m^-2), with the
 // atmosphere and the fog medium integrated together and the GL fog modes
 // applied last: f (T C + S) + (1 - f) C_fog. The segment ends where the ray meets
-// the ground or leaves the atmosphere, if that is nearer.
+// the ground or leaves the atmosphere, if that is nearer. Without
+// ATMOSPHERE_AERIAL_PERSPECTIVE, T = 1 and S = 0 before the GL fog.
 void get_aerial_perspective(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
                             IN(ViewRay) ray, float distance, float forward_cosine,
                             OUT(vec3) inscatter, OUT(vec3) transmittance) {
   inscatter = vec3(0.0f);
   transmittance = vec3(1.0f);
-  if (ray.in_atmosphere && distance > ray.offset) {
+  if (ATMOSPHERE_AERIAL_PERSPECTIVE && ray.in_atmosphere && distance > ray.offset) {
     bool meets_ground = ray_intersects_ground(u_atmosphere.atmosphere, ray.r, ray.mu);
     float segment_length = min(distance - ray.offset,
                                distance_to_nearest_atmosphere_boundary(

@@ -180,8 +180,14 @@ struct DrawOptions {
   bool ground = true;
 };
 
-// The quadrature of the composite's march from the camera to each scene point.
+// What the composite does, and the quadrature of its march from the camera to
+// each scene point.
 struct CompositeOptions {
+  // true: the aerial perspective, the atmosphere (and a fog medium) between the
+  // camera and each scene point; false: no march, only a GL fog mode acts (the
+  // cheap pass of an engine that wants GL fog alone). The composite's program is
+  // built for one setting: changing it rebuilds the program.
+  bool aerial_perspective = true;
   ShadowMode shadow = ShadowMode::kTransmittanceTable;
   // Intervals along each view ray, [1, 1024], placed as DrawOptions::view_samples.
   int view_samples = 32;

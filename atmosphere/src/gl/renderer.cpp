@@ -180,6 +180,7 @@ void set_composite_options(shader::ViewParameters& v, const CompositeOptions& op
   v.shadow_samples = options.shadow_samples;
   v.shadow_march = options.shadow == ShadowMode::kShadowMarch ? 1 : 0;
   v.output_mode = shader::kOutputLinear;
+  v.aerial_perspective = options.aerial_perspective ? 1 : 0;
   v.scene_depth = scene == SceneDepth::kDistanceTexture  ? shader::kSceneDistance
                   : depth == DepthConvention::kReversedZ ? shader::kSceneDepthReversed
                                                          : shader::kSceneDepthStandard;
@@ -206,9 +207,9 @@ struct SkyRenderer::Impl {
 
   // Brings the GPU atmosphere up to date, and builds the sky pass (and, with
   // `composite_pass`, the composite) if it does not exist yet.
-  // Both are built for the colour's number of bands and the kind of fog, and
-  // rebuilt when either changes.
-  Status update(bool composite_pass) {
+  // Both are built for the colour's number of bands and the kind of fog (and
+  // the composite for whether it marches), and rebuilt when one changes.
+  Status update(bool composite_pass, bool aerial_perspective = true) {
     if (!atmosphere) atmosphere = std::make_unique<gl::GpuAtmosphere>(gl, options);
     if (!vertex_array) vertex_array = gl::make_vertex_array(gl);
     gl::PassVariant variant;
@@ -221,9 +222,14 @@ struct SkyRenderer::Impl {
       sky.emplace(std::move(built).value());
       report.program_built = true;
     }
-    if (composite && composite->variant() != variant) composite.reset();
+    gl::PassVariant composite_variant = variant;
+    composite_variant.aerial_perspective = aerial_perspective;
+    if (composite_pass && composite && composite->variant() != composite_variant) {
+      composite.reset();
+    }
     if (composite_pass && !composite) {
-      Result<gl::CompositePass> built = gl::CompositePass::create(gl, bindings(), variant);
+      Result<gl::CompositePass> built =
+          gl::CompositePass::create(gl, bindings(), composite_variant);
       if (!built) return Error{built.message()};
       composite.emplace(std::move(built).value());
       report.program_built = true;
@@ -253,7 +259,7 @@ struct SkyRenderer::Impl {
   }
 
   Status draw_composite(const shader::ViewParameters& view, const CompositeTarget& target) {
-    if (Status s = update(true); !s) return s;
+    if (Status s = update(true, view.aerial_perspective != 0); !s) return s;
     atmosphere->upload_view(view);
     if (Status s = composite->draw(*atmosphere, vertex_array.get(), target); !s) return s;
     report.composited = true;

@@ -30,7 +30,9 @@ Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fra
                                          const std::vector<std::pair<std::string, int>>& samplers) {
   const std::vector<std::string> defines = {
       "ATMOSPHERE_BANDS " + std::to_string(variant.bands),
-      std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false")};
+      std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false"),
+      std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") +
+          (variant.aerial_perspective ? "true" : "false")};
   Result<ShaderSource> vertex = embedded_shader("fullscreen.vert.glsl", defines);
   if (!vertex) return Error{vertex.message()};
   Result<ShaderSource> fragment = embedded_shader(fragment_name, defines);

@@ -23,14 +23,17 @@ struct PassBindings {
   int uniform_binding = 0;
 };
 
-// What a pass's program is compiled for (march.glsl's compile-time
-// ATMOSPHERE_BANDS and ATMOSPHERE_FOG_MEDIUM): the number of bands of
-// wavelengths, and whether the fog medium is on.
+// What a pass's program is compiled for (the shared source's compile-time
+// ATMOSPHERE_BANDS, ATMOSPHERE_FOG_MEDIUM and ATMOSPHERE_AERIAL_PERSPECTIVE): the
+// number of bands of wavelengths, whether the fog medium is on, and whether the
+// composite marches the atmosphere.
 struct PassVariant {
   int bands = 1;
   bool fog_medium = false;
+  bool aerial_perspective = true;
   bool operator==(const PassVariant& o) const {
-    return bands == o.bands && fog_medium == o.fog_medium;
+    return bands == o.bands && fog_medium == o.fog_medium &&
+           aerial_perspective == o.aerial_perspective;
   }
   bool operator!=(const PassVariant& o) const { return !(*this == o); }
 };
