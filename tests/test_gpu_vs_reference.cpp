@@ -121,8 +121,9 @@ TEST(GpuVsReference, SpectralModeMeetsTheTargets) {
 // The RGB fast path: 3 wavelengths converted to XYZ by weights fitted to the
 // atmosphere's spectra (rgb_weights.h). Its error is dominated by that conversion (the
 // same views with 48 GPU wavelengths stay within the spectral bounds), which is
-// deterministic, so the bounds are the worst values measured at these sizes
-// (llvmpipe, Mesa 22.3.6) times 1.25: the margin covers quadrature and float
+// deterministic, so its bounds are regression bounds, not derived ones: the
+// worst values measured at these sizes (llvmpipe, Mesa 22.3.6) times
+// kRegressionMargin = 1.25: the margin covers quadrature and float
 // differences of another GL implementation, which move the spectral mode's errors
 // by well under a quarter of the RGB values (the spectral mean is below 0.4%).
 // Measured worst, sun at -4 or 2 deg (ozone's Chappuis band shapes the twilight
@@ -130,7 +131,8 @@ TEST(GpuVsReference, SpectralModeMeetsTheTargets) {
 // p99 dE00 10.6; sun at 10 deg and up: mean 0.85%, p99 1.65%, p99 dE00 4.70
 // (with spectrum_to_xyz_weights' hat reconstruction before: 13.3%, 98.6%, 11.0,
 // 14.0; 4.4%, 7.7%, 5.6).
-TEST(GpuVsReference, RgbModeStaysWithinItsMeasuredError) {
+constexpr double kRegressionMargin = 1.25;
+TEST(GpuVsReference, RgbModeStaysWithinItsRegressionBounds) {
   double worst[2][4] = {};
   for (const Row& row : suite()) {
     const ImageDifference& d = row.rgb;
@@ -140,14 +142,14 @@ TEST(GpuVsReference, RgbModeStaysWithinItsMeasuredError) {
     w[1] = std::max(w[1], d.p99_relative_luminance_error);
     w[2] = std::max(w[2], d.mean_delta_e2000);
     w[3] = std::max(w[3], d.p99_delta_e2000);
-    EXPECT_LE(d.mean_relative_luminance_error, 1.25 * 0.0261) << describe(row.view);
-    EXPECT_LE(d.p99_relative_luminance_error, 1.25 * 0.248) << describe(row.view);
-    EXPECT_LE(d.mean_delta_e2000, 1.25 * 7.61) << describe(row.view);
-    EXPECT_LE(d.p99_delta_e2000, 1.25 * 10.6) << describe(row.view);
+    EXPECT_LE(d.mean_relative_luminance_error, kRegressionMargin * 0.0261) << describe(row.view);
+    EXPECT_LE(d.p99_relative_luminance_error, kRegressionMargin * 0.248) << describe(row.view);
+    EXPECT_LE(d.mean_delta_e2000, kRegressionMargin * 7.61) << describe(row.view);
+    EXPECT_LE(d.p99_delta_e2000, kRegressionMargin * 10.6) << describe(row.view);
     if (day) {
-      EXPECT_LE(d.mean_relative_luminance_error, 1.25 * 0.0085) << describe(row.view);
-      EXPECT_LE(d.p99_relative_luminance_error, 1.25 * 0.0165) << describe(row.view);
-      EXPECT_LE(d.p99_delta_e2000, 1.25 * 4.70) << describe(row.view);
+      EXPECT_LE(d.mean_relative_luminance_error, kRegressionMargin * 0.0085) << describe(row.view);
+      EXPECT_LE(d.p99_relative_luminance_error, kRegressionMargin * 0.0165) << describe(row.view);
+      EXPECT_LE(d.p99_delta_e2000, kRegressionMargin * 4.70) << describe(row.view);
     }
   }
   std::printf("rgb worst, sun below 10 deg: mean %.2f%%, p99 %.2f%%, dE00 %.2f, p99 dE00 %.2f\n",

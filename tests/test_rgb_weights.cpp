@@ -182,9 +182,12 @@ void print_header() {
 
 // Measured with the fitted weights (default options; the hat weights' values are
 // printed beside them); "twilight" is the sun at -4..7 deg, "day" at 10..90 deg:
-// luminance error mean / p99 / max, CIEDE2000 mean / p99 / max. The bounds are
-// these times kMargin. The computation is deterministic (double precision, no
-// GPU), so the margin covers changes to what the fit is trained on, not noise:
+// luminance error mean / p99 / max, CIEDE2000 mean / p99 / max. These are
+// regression bounds, not derived ones: the measured values times
+// kRegressionMargin (re-measured when the fit began training on the renderer's
+// own march instead of the reference: every value moved by under 2%). The
+// computation is deterministic (no GPU), so the margin covers changes to what
+// the fit is trained on, not noise:
 // halving the training quadrature moves these statistics by up to ~10%
 // (FitIsInsensitiveToItsTrainingQuadrature bounds that at 15%), and 1.25 leaves
 // room beyond it for the reference integrator's own quadrature defaults.
@@ -201,9 +204,9 @@ const Bound kMeasured[] = {
     {"earth-rayleigh-only", false, 0.0047, 0.119, 0.358, 0.84, 7.73, 10.9},
     {"earth-rayleigh-only", true, 0.00047, 0.00125, 0.00125, 0.45, 1.85, 2.10},
 };
-constexpr double kMargin = 1.25;
+constexpr double kRegressionMargin = 1.25;
 
-TEST(RgbWeights, FittedWeightsMatchTheFullSpectrumWithinTheMeasuredError) {
+TEST(RgbWeights, FittedWeightsStayWithinTheirRegressionBounds) {
   print_header();
   for (const Bound& bound : kMeasured) {
     const AtmosphereParams params = *preset(bound.preset_name);
@@ -221,12 +224,16 @@ TEST(RgbWeights, FittedWeightsMatchTheFullSpectrumWithinTheMeasuredError) {
     print(bound.preset_name, regime, "fitted (L2)", l2);
     print(bound.preset_name, regime, "fitted", fitted);
     ASSERT_GT(fitted.count, 100);
-    EXPECT_LE(fitted.mean_y, kMargin * bound.mean_y) << bound.preset_name << " " << regime;
-    EXPECT_LE(fitted.p99_y, kMargin * bound.p99_y) << bound.preset_name << " " << regime;
-    EXPECT_LE(fitted.max_y, kMargin * bound.max_y) << bound.preset_name << " " << regime;
-    EXPECT_LE(fitted.mean_de, kMargin * bound.mean_de) << bound.preset_name << " " << regime;
-    EXPECT_LE(fitted.p99_de, kMargin * bound.p99_de) << bound.preset_name << " " << regime;
-    EXPECT_LE(fitted.max_de, kMargin * bound.max_de) << bound.preset_name << " " << regime;
+    EXPECT_LE(fitted.mean_y, kRegressionMargin * bound.mean_y)
+        << bound.preset_name << " " << regime;
+    EXPECT_LE(fitted.p99_y, kRegressionMargin * bound.p99_y) << bound.preset_name << " " << regime;
+    EXPECT_LE(fitted.max_y, kRegressionMargin * bound.max_y) << bound.preset_name << " " << regime;
+    EXPECT_LE(fitted.mean_de, kRegressionMargin * bound.mean_de)
+        << bound.preset_name << " " << regime;
+    EXPECT_LE(fitted.p99_de, kRegressionMargin * bound.p99_de)
+        << bound.preset_name << " " << regime;
+    EXPECT_LE(fitted.max_de, kRegressionMargin * bound.max_de)
+        << bound.preset_name << " " << regime;
     // Much better than the hat reconstruction in luminance, and no worse in colour.
     EXPECT_LT(fitted.mean_y, hat.mean_y / 3.0) << bound.preset_name << " " << regime;
     EXPECT_LT(fitted.p99_y, hat.p99_y) << bound.preset_name << " " << regime;
