@@ -242,6 +242,40 @@ TEST_F(CliProbe, AParamsFileIsUsed) {
   expect_rgb_near(rgb_of(scene["composited_srgb_linear"]), glm::dvec3(7.0, 8.0, 9.0));
 }
 
+// The parameter file's fog section reaches the probe: a GL mode gives
+// fog_factor (EXP: exp(-density c), c = the distance: the probe looks along the
+// camera's forward axis) and acts on the composite only; a fog medium changes
+// the segment's transmittance and has no fog_factor. In a vacuum, so the closed
+// forms are exact: f C + (1 - f) C_fog, and T = exp(-k d) for a constant fog.
+TEST_F(CliProbe, TheFogSectionOfTheParametersIsUsed) {
+  const std::string vacuum = R"("bottom_radius_m": 6360000, "top_radius_m": 6420000)";
+  {
+    std::ofstream file(dir_ + "/gl_fog.json");
+    file << "{" << vacuum
+         << R"(, "fog": {"mode": "exp", "density_per_m": 0.001, "colour": [100, 200, 300]}})";
+  }
+  {
+    std::ofstream file(dir_ + "/medium.json");
+    file << "{" << vacuum
+         << R"(, "fog": {"mode": "medium", "extinction_per_m": 0.002, "albedo": 0.5,)"
+         << R"( "density": {"type": "constant"}}})";
+  }
+  const std::string common = " --wavelengths 500,600 --view-zenith 90 --distance 700";
+  const json gl = probe_json("--params " + shell_quote(dir_ + "/gl_fog.json") + common +
+                             " --scene-colour 1000,1000,1000");
+  ASSERT_TRUE(gl.contains("fog_factor"));
+  const double f = std::exp(-0.001 * 700.0);
+  EXPECT_NEAR(double(gl["fog_factor"]), f, 1e-12);
+  expect_rgb_near(rgb_of(gl["composited_srgb_linear"]),
+                  f * glm::dvec3(1000.0) + (1.0 - f) * glm::dvec3(100.0, 200.0, 300.0));
+  EXPECT_EQ(double(gl["aerial_transmittance"][0]), 1.0);  // GL fog is not a medium
+  const json medium = probe_json("--params " + shell_quote(dir_ + "/medium.json") + common);
+  EXPECT_FALSE(medium.contains("fog_factor"));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(double(medium["aerial_transmittance"][i]), std::exp(-0.002 * 700.0), 1e-9);
+  }
+}
+
 TEST_F(CliProbe, BadInputExitsWith2) {
   {
     std::ofstream file(dir_ + "/typo.json");
