@@ -1,9 +1,21 @@
 find_package(CLI11 REQUIRED)
+
+# The demo scene and its camera (`render --scene demo`): a library of its own so
+# that the tests see exactly the geometry and matrices the tool renders.
+set(ATMOSPHERE_RENDER_SCENE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/demo_scene.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/scene_camera.cpp)
+add_library(atmosphere_render_scene STATIC ${ATMOSPHERE_RENDER_SCENE_SOURCES})
+target_include_directories(atmosphere_render_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render)
+target_link_libraries(atmosphere_render_scene PUBLIC atmosphere::atmosphere)
+atmosphere_warnings(atmosphere_render_scene)
+
 file(GLOB ATMOSPHERE_RENDER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/*.cpp)
+list(REMOVE_ITEM ATMOSPHERE_RENDER_SOURCES ${ATMOSPHERE_RENDER_SCENE_SOURCES})
 add_executable(atmosphere-render ${ATMOSPHERE_RENDER_SOURCES})
-target_link_libraries(atmosphere-render PRIVATE atmosphere::atmosphere atmosphere::headless
-                                                CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(atmosphere-render PRIVATE atmosphere_render_scene atmosphere::atmosphere
+                                                atmosphere::headless CLI11::CLI11
+                                                nlohmann_json::nlohmann_json)
 atmosphere_warnings(atmosphere-render)
 
 # atmosphere-compare: the GPU-vs-reference table at any size.

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <functional>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "atmosphere/image_io.h"
 #include "atmosphere/params.h"
 #include "atmosphere/result.h"
+#include "demo_scene.h"
 
 namespace CLI {
 class App;
@@ -31,8 +33,24 @@ class App;
 
 namespace atmosphere_render {
 
+// What stands in front of the sky (render --scene, --scene-distance). Every
+// backend renders each kind, the same geometry with the same colours.
+struct RenderScene {
+  enum class Kind {
+    kNone,      // the sky only
+    kDistance,  // every pixel's scene point at distance_m along its view ray (any camera)
+    kDemo,      // the demo scene (demo_scene.h); a perspective camera only
+  };
+  Kind kind = Kind::kNone;
+  double distance_m = 0.0;  // kDistance: m, > 0
+  glm::dvec3 colour{0.0};   // kDistance: linear sRGB, cd m^-2, each >= 0
+  // kDemo: built for the view's sun (its shading depends on it).
+  std::shared_ptr<const DemoScene> demo;
+};
+
 // Options of `render` that every backend receives.
 struct RenderOptions {
+  RenderScene scene;
   // Number of wavelengths (uniform over 360-830 nm) for a spectral backend;
   // nothing: the backend's default.
   std::optional<int> wavelengths;

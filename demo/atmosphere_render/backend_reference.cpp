@@ -1,16 +1,43 @@
 // The reference backend: the library's double-precision, full-spectrum
-// ReferenceIntegrator (single scattering with shadow marching, sun disk, ground).
+// ReferenceIntegrator (single scattering with shadow marching, sun disk, ground),
+// with a scene through its Scene callback: the demo scene ray-cast over the
+// triangles the GPU rasterises, or the test scene's one distance and colour.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "atmosphere/reference.h"
 #include "atmosphere/spectrum.h"
 #include "backend.h"
 #include "cli_common.h"
+#include "demo_scene.h"
 
 namespace atmosphere_render {
 namespace {
+
+// The Scene callback of a RenderScene; empty for none. The callback receives
+// the camera's planet-centred position, (0, 0, bottom radius + altitude): the
+// demo's world has the ground at z = 0 below it.
+atmosphere::Scene scene_callback(const RenderScene& scene, double bottom_radius_m) {
+  switch (scene.kind) {
+    case RenderScene::Kind::kNone:
+      return {};
+    case RenderScene::Kind::kDistance:
+      return [point = atmosphere::ScenePoint{scene.distance_m, scene.colour}](
+                 const glm::dvec3&, const glm::dvec3&) { return std::optional(point); };
+    case RenderScene::Kind::kDemo:
+      return [demo = scene.demo, bottom_radius_m](
+                 const glm::dvec3& position_m,
+                 const glm::dvec3& direction) -> std::optional<atmosphere::ScenePoint> {
+        const glm::dvec3 origin = position_m - glm::dvec3(0.0, 0.0, bottom_radius_m);
+        const std::optional<SceneHit> hit = intersect(*demo, origin, direction);
+        if (!hit) return std::nullopt;
+        return atmosphere::ScenePoint{hit->distance_m, hit->colour};
+      };
+  }
+  return {};
+}
 
 class ReferenceBackend final : public Backend {
  public:
@@ -52,7 +79,8 @@ class ReferenceBackend final : public Backend {
     const atmosphere::ReferenceIntegrator integrator(params, reference);
     atmosphere::ReferenceCost cost;
     RenderOutput out;
-    out.image = integrator.render(view, &cost, options.progress);
+    out.image = integrator.render(view, &cost, options.progress,
+                                  scene_callback(options.scene, params.bottom_radius_m));
     char summary[128];
     std::snprintf(summary, sizeof summary, "%zu wavelengths, %.3g samples/s",
                   reference.wavelengths_nm.size(), cost.samples_per_second());

@@ -1,5 +1,6 @@
-// `atmosphere-render render`: renders a view of the sky with a backend and writes
-// it as a PNG (tone-mapped sRGB, 8-bit) or a PFM (linear sRGB floats).
+// `atmosphere-render render`: renders a view of the sky, and optionally a scene
+// seen through the air and fog (--scene demo, --scene-distance), with a backend
+// and writes it as a PNG (tone-mapped sRGB, 8-bit) or a PFM (linear sRGB floats).
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,10 +19,12 @@
 
 #include "atmosphere/camera.h"
 #include "atmosphere/image_io.h"
+#include "atmosphere/params.h"
 #include "atmosphere/units.h"
 #include "backend.h"
 #include "cli_common.h"
 #include "commands.h"
+#include "demo_scene.h"
 
 namespace atmosphere_render {
 namespace {
@@ -44,6 +47,10 @@ struct RenderArgs {
   std::string backend;
   int wavelengths = 0;
   std::string output = "sky.png";
+  std::string scene = "none";
+  double scene_distance_m = 0.0;
+  std::string scene_colour;  // "R,G,B", linear sRGB in cd m^-2 (default black)
+  std::string fog_file;
 
   struct Entry {
     BackendInfo info;
@@ -62,6 +69,46 @@ constexpr CameraChoice kCameras[] = {
     {"perspective", CameraModel::kPerspective, {640, 360}},
     {"equirect", CameraModel::kEquirect, {512, 256}},
 };
+
+constexpr const char* kSceneNames[] = {"none", "demo"};
+// The farthest test scene point, m, as probe --distance: past the top of the
+// atmosphere (60 km up) a farther point changes nothing.
+constexpr double kMaxSceneDistanceM = 1e9;
+
+std::string scene_names() {
+  std::vector<std::string> names(std::begin(kSceneNames), std::end(kSceneNames));
+  return join(names);
+}
+
+std::string fog_mode_name(atmosphere::FogMode mode) {
+  switch (mode) {
+    case atmosphere::FogMode::kLinear:
+      return "linear";
+    case atmosphere::FogMode::kExp:
+      return "exp";
+    case atmosphere::FogMode::kExp2:
+      return "exp2";
+    case atmosphere::FogMode::kMedium:
+      return "medium";
+  }
+  return "?";
+}
+
+// The summary line's words for the scene (nothing for the sky alone).
+std::string describe(const RenderScene& scene) {
+  switch (scene.kind) {
+    case RenderScene::Kind::kNone:
+      return "";
+    case RenderScene::Kind::kDistance:
+      return "scene at " + format_number(scene.distance_m) + " m (colour " +
+             format_number(scene.colour.r) + "," + format_number(scene.colour.g) + "," +
+             format_number(scene.colour.b) + " cd m^-2)";
+    case RenderScene::Kind::kDemo:
+      return "scene demo (" + std::to_string(scene.demo->objects.size()) + " objects, " +
+             std::to_string(scene.demo->triangles.size()) + " triangles)";
+  }
+  return "";
+}
 
 std::string camera_names() {
   std::vector<std::string> names;
@@ -114,13 +161,56 @@ int run_render(CLI::App& app, RenderArgs& args) {
   const std::string cmd = "render";
   auto usage = [&](const std::string& message) { return usage_error(cmd, message); };
 
-  // The camera and the size.
+  // The scene: its flags first, since --scene demo changes the default camera.
+  RenderScene scene;
+  bool known_scene = false;
+  for (const char* name : kSceneNames) known_scene = known_scene || args.scene == name;
+  if (!known_scene) {
+    return usage("--scene: unknown scene '" + args.scene + "'; valid: " + scene_names() +
+                 " (or --scene-distance M for a scene point at M metres on every ray)");
+  }
+  const bool demo = args.scene == "demo";
+  if (app.count("--scene-distance") > 0) {
+    if (app.count("--scene") > 0) {
+      return usage("--scene-distance and --scene " + args.scene +
+                   " are mutually exclusive: --scene-distance M is a scene of its own (a "
+                   "scene point M metres along every view ray); valid: --scene " +
+                   scene_names() + ", or --scene-distance M [--scene-colour R,G,B]");
+    }
+    if (!std::isfinite(args.scene_distance_m) || args.scene_distance_m <= 0.0 ||
+        args.scene_distance_m > kMaxSceneDistanceM) {
+      return usage("--scene-distance: " + format_number(args.scene_distance_m) +
+                   " is out of range; valid: (0, " + format_number(kMaxSceneDistanceM) + "] m");
+    }
+    scene.kind = RenderScene::Kind::kDistance;
+    scene.distance_m = args.scene_distance_m;
+  }
+  if (app.count("--scene-colour") > 0) {
+    if (scene.kind != RenderScene::Kind::kDistance) {
+      return usage(
+          "--scene-colour needs --scene-distance M (it is the colour of that test scene; "
+          "--scene demo has its own colours)");
+    }
+    auto colour = parse_linear_srgb(args.scene_colour, "--scene-colour");
+    if (!colour) return usage(colour.message());
+    scene.colour = *colour;
+  }
+
+  // The camera and the size. The demo scene is drawn through a projection
+  // matrix, which only the perspective camera has: it is the demo's default.
+  if (demo && app.count("--camera") == 0) args.camera = "perspective";
   const CameraChoice* camera = nullptr;
   for (const CameraChoice& c : kCameras) {
     if (args.camera == c.name) camera = &c;
   }
   if (camera == nullptr) {
     return usage("--camera: unknown camera '" + args.camera + "'; valid: " + camera_names());
+  }
+  if (demo && camera->model != CameraModel::kPerspective) {
+    return usage(
+        "--scene demo needs --camera perspective (the scene is rasterised through a "
+        "projection matrix, which the " +
+        args.camera + " camera has not); --scene-distance M works with any camera");
   }
   Size size = camera->default_size;
   if (!args.size.empty()) {
@@ -177,6 +267,20 @@ int run_render(CLI::App& app, RenderArgs& args) {
   }
   auto params = load_atmosphere(args.atmosphere);
   if (!params) return usage(params.message());
+  if (app.count("--fog-params") > 0) {
+    auto fog = atmosphere::load_fog_file(args.fog_file);
+    if (!fog) return usage("--fog-params: invalid fog file: " + fog.message());
+    params->fog = *fog;
+    if (const atmosphere::Status s = atmosphere::validate(*params); !s) {
+      return usage("--fog-params: the fog of '" + args.fog_file +
+                   "' does not suit the atmosphere: " + s.message());
+    }
+    if (scene.kind == RenderScene::Kind::kNone && fog->mode != atmosphere::FogMode::kMedium) {
+      std::cerr << "note: --fog-params: a " << fog_mode_name(fog->mode)
+                << " fog acts on scene points only (not on the sky); add --scene demo or "
+                   "--scene-distance M to see it\n";
+    }
+  }
 
   // Fail before a long render if the output cannot be written at all.
   {
@@ -210,6 +314,12 @@ int run_render(CLI::App& app, RenderArgs& args) {
   view.altitude_m = args.altitude_m;
   view.sun_elevation_rad = atmosphere::radians(args.sun_elevation_deg);
   view.sun_azimuth_rad = atmosphere::radians(args.sun_azimuth_deg);
+  if (demo) {
+    scene.kind = RenderScene::Kind::kDemo;
+    scene.demo =
+        std::make_shared<const DemoScene>(make_demo_scene(atmosphere::sun_direction(view)));
+  }
+  options.scene = scene;
 
   ProgressBar bar;
   options.progress = [&bar](double fraction) { bar.update(fraction); };
@@ -229,8 +339,10 @@ int run_render(CLI::App& app, RenderArgs& args) {
 
   char timing[64];
   std::snprintf(timing, sizeof timing, "%.2f s", seconds);
-  std::cout << args.output << ": " << size.width << "x" << size.height << " " << camera->name
-            << ", backend " << args.backend;
+  std::cout << args.output << ": " << size.width << "x" << size.height << " " << camera->name;
+  if (const std::string words = describe(scene); !words.empty()) std::cout << ", " << words;
+  if (params->fog) std::cout << ", fog " << fog_mode_name(params->fog->mode);
+  std::cout << ", backend " << args.backend;
   if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
   std::cout << ", " << timing << "\n";
   return kExitOk;
@@ -251,7 +363,9 @@ Command add_render_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--altitude", args->altitude_m, "Camera altitude above the ground, m")
       ->capture_default_str();
-  app->add_option("--camera", args->camera, "Camera: " + camera_names())->capture_default_str();
+  app->add_option(
+      "--camera", args->camera,
+      "Camera: " + camera_names() + " (default: fisheye; perspective with --scene demo)");
   app->add_option("--size", args->size,
                   "Image size WxH in pixels (default: 512x512 fisheye, 640x360 perspective, "
                   "512x256 equirect)");
@@ -282,6 +396,26 @@ Command add_render_command(CLI::App& parent) {
                   "Output file: .png (tone-mapped sRGB, 8-bit) or .pfm (linear sRGB, cd m^-2, "
                   "32-bit float)")
       ->capture_default_str();
+  const std::string scene_group = "Scene and fog";
+  app->add_option("--scene", args->scene,
+                  "Scene in front of the sky: none, or demo (a ground out to 60 km and towers "
+                  "and balls from 100 m to 50 km, lit by the sun; perspective camera only)")
+      ->group(scene_group)
+      ->capture_default_str();
+  app->add_option("--scene-distance", args->scene_distance_m,
+                  "Test scene: a scene point this far along every view ray, m (0, 1e9] "
+                  "(clipped to the ground and the top of the atmosphere; any camera; not with "
+                  "--scene)")
+      ->group(scene_group);
+  app->add_option("--scene-colour", args->scene_colour,
+                  "The test scene's colour R,G,B: linear sRGB, cd m^-2, each >= 0 (default "
+                  "0,0,0: the image is then the air's and fog's own light; needs "
+                  "--scene-distance)")
+      ->group(scene_group);
+  app->add_option("--fog-params", args->fog_file,
+                  "Fog file: one fog object (the \"fog\" section of a parameter file, e.g. "
+                  "presets/fog/exp.json) that replaces the atmosphere's fog")
+      ->group(scene_group);
   for (RenderArgs::Entry& entry : args->backends) entry.backend->add_options(*app);
 
   return Command{app, [app, args] { return run_render(*app, *args); }};
