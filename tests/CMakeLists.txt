@@ -17,10 +17,21 @@ target_link_libraries(atmosphere_test_support PUBLIC atmosphere::atmosphere atmo
                                                      GTest::gtest nlohmann_json::nlohmann_json)
 atmosphere_warnings(atmosphere_test_support)
 
+# Tests that see atmosphere-render's demo scene and camera (its geometry, to
+# know where the scene is in an image); built only with the demo.
+set(ATMOSPHERE_SCENE_TESTS test_demo_scene test_scene_camera test_cli_render)
+
 foreach(source ${ATMOSPHERE_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
+  list(FIND ATMOSPHERE_SCENE_TESTS ${name} scene_test)
+  if(scene_test GREATER -1 AND NOT TARGET atmosphere_render_scene)
+    continue()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE atmosphere_test_support GTest::gtest_main)
+  if(scene_test GREATER -1)
+    target_link_libraries(${name} PRIVATE atmosphere_render_scene)
+  endif()
   target_compile_definitions(${name} PRIVATE
     ATMOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ATMOSPHERE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
