@@ -1,17 +1,26 @@
 // `atmosphere-render render`, run as a user runs it: small renders give valid PNG
 // and PFM files that agree with each other, bad input exits with 2 and a message
 // naming what is wrong, failures at run time exit with 1, and no failure leaves an
-// output file (or a temporary one) behind.
+// output file (or a temporary one) behind. Scenes (--scene demo,
+// --scene-distance) render on both backends, agree between them, and put the
+// demo's geometry where its ray caster (demo_scene.h) sees it; --fog-params
+// replaces the parameters' fog.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "atmosphere/camera.h"
+#include "atmosphere/image_compare.h"
 #include "atmosphere/image_io.h"
+#include "atmosphere/units.h"
+#include "demo_scene.h"
 #include "support/run_command.h"
 
 namespace {
@@ -48,9 +57,29 @@ class CliRender : public ::testing::Test {
     return names;
   }
 
+  // Renders `args` to name.pfm and reads it back.
+  atmosphere::Image render_pfm(const std::string& args, const std::string& name,
+                               std::string* summary = nullptr) {
+    const CommandResult r = render(args + " -o " + shell_quote(out(name + ".pfm")));
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    if (summary != nullptr) *summary = r.out;
+    auto image = atmosphere::read_pfm(out(name + ".pfm"));
+    EXPECT_TRUE(image.ok()) << image.message();
+    return image.ok() ? *image : atmosphere::Image();
+  }
+
   std::string dir_;
   std::string scratch_;
 };
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const std::string kFogDir = std::string(ATMOSPHERE_SOURCE_DIR) + "/presets/fog/";
 
 TEST_F(CliRender, SmallEquirectGivesMatchingPngAndPfm) {
   const std::string view = "--camera equirect --size 32x16 --sun-elevation 20" + kFast;
@@ -202,9 +231,200 @@ TEST_F(CliRender, HelpExitsWith0) {
   EXPECT_EQ(r.exit_code, 0);
   for (const char* flag :
        {"--preset", "--params", "--sun-elevation", "--sun-azimuth", "--altitude", "--camera",
-        "--size", "--fov", "--yaw", "--pitch", "--exposure", "--backend", "--wavelengths", "-o"}) {
+        "--size", "--fov", "--yaw", "--pitch", "--exposure", "--backend", "--wavelengths", "-o",
+        "--scene", "--scene-distance", "--scene-colour", "--fog-params"}) {
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   }
+}
+
+TEST_F(CliRender, SceneUsageErrorsExitWith2AndWriteNothing) {
+  {
+    std::ofstream file(out("typo-fog.json"));
+    file << R"({"mode": "exp", "densty_per_m": 0.001, "colour": [1, 1, 1]})";
+  }
+  const std::string earth = std::string(ATMOSPHERE_SOURCE_DIR) + "/presets/earth.json";
+  const std::string o = " -o " + shell_quote(out("sky.png"));
+  const std::vector<BadInput> cases = {
+      {"--scene forest" + o, "--scene: unknown scene 'forest'; valid: none, demo"},
+      {"--scene demo --scene-distance 100" + o,
+       "--scene-distance and --scene demo are mutually exclusive"},
+      {"--scene none --scene-distance 100" + o, "--scene-distance M [--scene-colour R,G,B]"},
+      {"--scene-distance 0" + o, "--scene-distance: 0 is out of range; valid: (0, "},
+      {"--scene-distance -3" + o, "--scene-distance: -3 is out of range"},
+      {"--scene-distance nan" + o, "--scene-distance: nan is out of range"},
+      {"--scene-distance inf" + o, "--scene-distance: inf is out of range"},
+      {"--scene-distance 2e9" + o, "--scene-distance: 2e+09 is out of range"},
+      {"--scene-distance far" + o, "--scene-distance"},
+      {"--scene-colour 1,2,3" + o, "--scene-colour needs --scene-distance"},
+      {"--scene demo --scene-colour 1,2,3" + o, "--scene-colour needs --scene-distance"},
+      {"--scene-distance 10 --scene-colour 1,2" + o, "--scene-colour: '1,2' has 2 values"},
+      {"--scene-distance 10 --scene-colour 1,-2,3" + o, "--scene-colour: -2 is negative"},
+      {"--scene-distance 10 --scene-colour red,0,0" + o, "--scene-colour: 'red'"},
+      {"--scene demo --camera fisheye" + o, "--scene demo needs --camera perspective"},
+      {"--scene demo --camera equirect" + o, "--scene demo needs --camera perspective"},
+      {"--fog-params " + shell_quote(out("missing.json")) + o, "missing.json"},
+      {"--fog-params " + shell_quote(out("typo-fog.json")) + o, "densty_per_m"},
+      {"--fog-params " + shell_quote(earth) + o, "--fog-params: invalid fog file"},
+  };
+  for (const BadInput& c : cases) {
+    const CommandResult r = render(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
+  }
+  EXPECT_EQ(entries(), std::vector<std::string>{"typo-fog.json"});
+}
+
+// The test scene on a fisheye (a camera without a projection matrix): the GPU's
+// composite over a distance texture and the reference's Scene callback agree,
+// and the scene covers every pixel with a ray, on both.
+TEST_F(CliRender, DistanceSceneAgreesBetweenBackendsAndCoversTheSky) {
+  const std::string view = "--camera fisheye --size 48x32 --sun-elevation 20 --sun-azimuth 40";
+  const std::string scene = " --scene-distance 2000 --scene-colour 500,800,1200";
+  std::string summary;
+  const atmosphere::Image gpu = render_pfm(view + scene, "gpu", &summary);
+  EXPECT_NE(summary.find("scene at 2000 m (colour 500,800,1200 cd m^-2)"), std::string::npos)
+      << summary;
+  const atmosphere::Image reference = render_pfm(view + scene + kFast, "reference");
+  ASSERT_EQ(gpu.width, 48);
+  ASSERT_EQ(reference.width, 48);
+  const atmosphere::ImageDifference d = atmosphere::compare_images(gpu, reference);
+  EXPECT_LT(d.mean_relative_luminance_error, 0.05);
+  EXPECT_LT(d.max_relative_luminance_error, 0.2);
+  std::printf("distance scene, GPU vs reference: mean %.2e, max %.2e relative luminance error\n",
+              d.mean_relative_luminance_error, d.max_relative_luminance_error);
+
+  // A point 1 m away is its own colour on every pixel with a ray: no sky shows.
+  // (A PFM has no alpha: camera.h says which pixels have a ray.)
+  atmosphere::Camera fisheye;
+  fisheye.width = 48;
+  fisheye.height = 32;
+  const glm::vec3 colour(500.0f, 800.0f, 1200.0f);
+  for (const std::string& backend : {std::string(), kFast}) {
+    const atmosphere::Image near =
+        render_pfm(view + " --scene-distance 1 --scene-colour 500,800,1200" + backend, "near");
+    int rays = 0;
+    for (int y = 0; y < near.height; ++y) {
+      for (int x = 0; x < near.width; ++x) {
+        const glm::vec3 p(near.at(x, y));
+        if (!atmosphere::view_direction(fisheye, x + 0.5, y + 0.5)) {
+          ASSERT_EQ(p, glm::vec3(0.0f)) << x << "," << y;
+          continue;
+        }
+        ++rays;
+        ASSERT_LT(glm::length(p - colour), 1e-2f * glm::length(colour))
+            << (backend.empty() ? "gpu" : "reference") << " at " << x << "," << y;
+      }
+    }
+    EXPECT_GT(rays, 48 * 32 / 2);
+  }
+}
+
+// Luminance, cd m^-2.
+double luminance(const glm::vec4& p) { return 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b; }
+
+TEST_F(CliRender, DemoSceneRendersOnBothBackendsAlike) {
+  const std::string view = "--scene demo --size 48x32 --sun-elevation 25 --sun-azimuth 120";
+  std::string summary;
+  // No --camera: the demo's default is the perspective camera.
+  const atmosphere::Image gpu = render_pfm(view, "gpu", &summary);
+  EXPECT_NE(summary.find("48x32 perspective, scene demo"), std::string::npos) << summary;
+  const atmosphere::Image reference = render_pfm(view + kFast, "reference", &summary);
+  EXPECT_NE(summary.find("scene demo"), std::string::npos) << summary;
+  const atmosphere::ImageDifference d = atmosphere::compare_images(gpu, reference);
+  EXPECT_LT(d.mean_relative_luminance_error, 0.05);
+  std::printf("demo scene, GPU vs reference: mean %.2e, p99 %.2e relative luminance error\n",
+              d.mean_relative_luminance_error, d.p99_relative_luminance_error);
+}
+
+// The GPU's rasterised demo scene differs from the sky alone exactly where the
+// ray caster meets the scene through each pixel centre (pixels on an object's
+// outline, whose neighbours disagree, are left out).
+TEST_F(CliRender, DemoSceneGpuHasGeometryWhereTheRayCasterSeesIt) {
+  const int w = 48, h = 32;
+  const std::string view = "--camera perspective --size 48x32 --sun-elevation 10";
+  const atmosphere::Image scene = render_pfm(view + " --scene demo", "scene");
+  const atmosphere::Image sky = render_pfm(view, "sky");
+  ASSERT_EQ(scene.width, w);
+  ASSERT_EQ(sky.width, w);
+
+  atmosphere::Camera camera;
+  camera.model = atmosphere::CameraModel::kPerspective;
+  camera.width = w;
+  camera.height = h;
+  camera.fov_rad = atmosphere::radians(90.0);
+  atmosphere::SkyView sky_view;
+  sky_view.sun_elevation_rad = atmosphere::radians(10.0);
+  const atmosphere_render::DemoScene demo =
+      atmosphere_render::make_demo_scene(atmosphere::sun_direction(sky_view));
+  std::vector<int> hit(w * h);  // object + 1, 0 for the sky
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const auto d = atmosphere::view_direction(camera, x + 0.5, y + 0.5);
+      const auto point = atmosphere_render::intersect(demo, glm::dvec3(0.0, 0.0, 1.0), *d);
+      hit[y * w + x] = point ? point->object + 1 : 0;
+    }
+  }
+  int geometry = 0, open_sky = 0;
+  for (int y = 1; y + 1 < h; ++y) {
+    for (int x = 1; x + 1 < w; ++x) {
+      const int c = hit[y * w + x];
+      if (hit[y * w + x - 1] != c || hit[y * w + x + 1] != c || hit[(y - 1) * w + x] != c ||
+          hit[(y + 1) * w + x] != c) {
+        continue;
+      }
+      const double a = luminance(scene.at(x, y)), b = luminance(sky.at(x, y));
+      const double change = std::abs(a - b) / b;
+      if (c > 0) {
+        ++geometry;
+        EXPECT_GT(change, 0.02) << demo.objects[c - 1].name << " at " << x << "," << y;
+      } else {
+        ++open_sky;
+        EXPECT_LT(change, 0.01) << "sky at " << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(geometry, w * h / 3);
+  EXPECT_GT(open_sky, w * h / 4);
+}
+
+TEST_F(CliRender, FogParamsReplacesTheParametersFog) {
+  const std::string air =
+      R"("bottom_radius_m": 6360000, "top_radius_m": 6420000,
+      "rayleigh": {"scattering_per_m": {"at_nm": 550, "value": 1.3558e-5, "angstrom_exponent": 4},
+                   "density": {"type": "exponential", "scale_height_m": 8000}})";
+  {
+    std::ofstream file(out("exp-fog.json"));
+    file << "{" << air
+         << R"(, "fog": {"mode": "exp", "density_per_m": 0.002, "colour": [1, 1, 1]}})";
+  }
+  {
+    std::ofstream file(out("linear-fog.json"));
+    file << "{" << air << R"(, "fog": )" << read_text(kFogDir + "linear.json") << "}";
+  }
+  const std::string view =
+      "--camera equirect --size 16x8 --scene-distance 500 --scene-colour 100,100,100" + kFast;
+  std::string summary;
+  const atmosphere::Image own =
+      render_pfm(view + " --params " + shell_quote(out("exp-fog.json")), "own", &summary);
+  EXPECT_NE(summary.find("fog exp"), std::string::npos) << summary;
+  const atmosphere::Image replaced =
+      render_pfm(view + " --params " + shell_quote(out("exp-fog.json")) + " --fog-params " +
+                     shell_quote(kFogDir + "linear.json"),
+                 "replaced", &summary);
+  EXPECT_NE(summary.find("fog linear"), std::string::npos) << summary;
+  const atmosphere::Image inline_fog =
+      render_pfm(view + " --params " + shell_quote(out("linear-fog.json")), "inline");
+  // The reference is deterministic: the fog file gives exactly the fog section's image.
+  EXPECT_EQ(replaced.pixels, inline_fog.pixels);
+  EXPECT_NE(replaced.pixels, own.pixels);
+
+  // A GL fog on the sky alone has nothing to act on: a note says so.
+  const CommandResult note =
+      render("--camera equirect --size 16x8 --fog-params " + shell_quote(kFogDir + "exp.json") +
+             kFast + " -o " + shell_quote(out("sky.png")));
+  EXPECT_EQ(note.exit_code, 0) << note.err;
+  EXPECT_NE(note.err.find("note: --fog-params"), std::string::npos) << note.err;
 }
 
 }  // namespace
