@@ -41,44 +41,9 @@ const gl::GlApi& gl() {
 }
 
 // The camera.h perspective camera of `sky` as an engine's matrices in a +z-up
-// world, camera at the origin: forward, right and up as camera.cpp builds them,
-// the projection with camera.h's horizontal field of view.
-glm::dmat4 view_matrix(const SkyView& sky) {
-  const Camera& c = sky.camera;
-  const glm::dvec3 forward = direction_from_angles(c.pitch_rad, c.yaw_rad);
-  const glm::dvec3 right(std::sin(c.yaw_rad), -std::cos(c.yaw_rad), 0.0);
-  return glm::lookAt(glm::dvec3(0.0), forward, glm::cross(right, forward));
-}
-double vertical_fov(const SkyView& sky) {
-  const Camera& c = sky.camera;
-  return 2.0 * std::atan(std::tan(0.5 * c.fov_rad) * c.height / c.width);
-}
-glm::dmat4 standard_projection(const SkyView& sky) {
-  return glm::perspective(vertical_fov(sky), double(sky.camera.width) / sky.camera.height, kNear,
-                          kFar);
-}
-// Reversed Z with an infinite far plane, for glClipControl(GL_LOWER_LEFT,
-// GL_ZERO_TO_ONE): z_ndc = near / -z_eye (1 at the near plane, 0 at infinity).
-glm::dmat4 reversed_projection(const SkyView& sky) {
-  const double f = 1.0 / std::tan(0.5 * vertical_fov(sky));
-  glm::dmat4 p(0.0);
-  p[0][0] = f * sky.camera.height / sky.camera.width;
-  p[1][1] = f;
-  p[2][3] = -1.0;
-  p[3][2] = kNear;
-  return p;
-}
-
+// world (scene_view.h's perspective_scene_view).
 SceneView scene_view_of(const SkyView& sky, DepthConvention depth) {
-  SceneView v;
-  v.view = view_matrix(sky);
-  v.projection =
-      depth == DepthConvention::kReversedZ ? reversed_projection(sky) : standard_projection(sky);
-  v.depth = depth;
-  v.up = UpAxis::kPositiveZ;
-  v.camera_altitude_m = sky.altitude_m;
-  v.sun_direction = sun_direction(sky);
-  return v;
+  return perspective_scene_view(sky, depth, kNear, kFar);
 }
 
 // The same camera and sun in a +y-up world: world coordinates rotated by R
@@ -297,8 +262,10 @@ TEST(GpuSceneView, PlanetCentreAndWorldUnitsAgreeWithCameraAltitude) {
   const SceneView by_altitude = scene_view_of(sky, DepthConvention::kReversedZ);
   SceneView by_centre = by_altitude;
   by_centre.metres_per_unit = 0.1;
-  by_centre.planet_centre = glm::dvec3(
-      0.0, 0.0, -(earth_preset().bottom_radius_m + sky.altitude_m) / by_centre.metres_per_unit);
+  const glm::dvec3 camera = camera_world_position(by_centre);  // world units
+  by_centre.planet_centre = camera - glm::dvec3(0.0, 0.0,
+                                                (earth_preset().bottom_radius_m + sky.altitude_m) /
+                                                    by_centre.metres_per_unit);
   EXPECT_LT(max_relative_difference(composite_scene(renderer, by_centre),
                                     composite_scene(renderer, by_altitude)),
             2e-5);

@@ -22,6 +22,44 @@ glm::dvec3 camera_planet_position(const SceneView& view, double bottom_radius_m)
   return (bottom_radius_m + view.camera_altitude_m) * up_vector(view.up);
 }
 
+SceneView perspective_scene_view(const SkyView& view, DepthConvention depth, double near_m,
+                                 double far_m) {
+  const Camera& c = view.camera;
+  const glm::dvec3 forward = direction_from_angles(c.pitch_rad, c.yaw_rad);
+  const glm::dvec3 right(std::sin(c.yaw_rad), -std::cos(c.yaw_rad), 0.0);
+  const glm::dvec3 up = glm::cross(right, forward);
+  const glm::dvec3 eye(0.0, 0.0, view.altitude_m);
+  SceneView scene;
+  // World -> eye: the eye's x, y, -z axes are right, up, forward (column-major:
+  // m[column][row]).
+  const glm::dvec3 rows[3] = {right, up, -forward};
+  scene.view = glm::dmat4(1.0);
+  for (int r = 0; r < 3; ++r) {
+    for (int col = 0; col < 3; ++col) scene.view[col][r] = rows[r][col];
+    scene.view[3][r] = -glm::dot(rows[r], eye);
+  }
+  // camera.h's field of view is horizontal; the vertical follows from the
+  // image's aspect ratio.
+  const double tan_x = std::tan(0.5 * c.fov_rad);
+  const double tan_y = tan_x * c.height / c.width;
+  scene.projection = glm::dmat4(0.0);
+  scene.projection[0][0] = 1.0 / tan_x;
+  scene.projection[1][1] = 1.0 / tan_y;
+  scene.projection[2][3] = -1.0;  // clip w = -z_eye
+  if (depth == DepthConvention::kReversedZ) {
+    scene.projection[3][2] = near_m;  // NDC z = near / -z_eye: 1 at the near plane, 0 at infinity
+  } else {
+    scene.projection[2][2] = -(far_m + near_m) / (far_m - near_m);
+    scene.projection[3][2] = -2.0 * far_m * near_m / (far_m - near_m);
+  }
+  scene.depth = depth;
+  scene.metres_per_unit = 1.0;
+  scene.up = UpAxis::kPositiveZ;
+  scene.camera_altitude_m = view.altitude_m;
+  scene.sun_direction = sun_direction(view);
+  return scene;
+}
+
 namespace {
 
 bool finite(const glm::dmat4& m) {

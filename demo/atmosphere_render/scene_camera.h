@@ -1,10 +1,8 @@
 // The engine's view of the tool's perspective camera (camera.h) as a SceneView:
-// the view matrix from camera.h's frame (forward = direction_from_angles(pitch,
-// yaw), right = (sin yaw, -cos yaw, 0), up = right x forward), a projection with
-// camera.h's horizontal field of view, +z up, metres as world units, the ground
-// at z = 0 and the camera at (0, 0, altitude). A pixel's ray through these
-// matrices is camera.h's view_direction through the same pixel centre, so that
-// the GPU's scene and the reference's correspond pixel for pixel.
+// the library's perspective_scene_view (scene_view.h) with the tool's near and
+// far planes. A pixel's ray through its matrices is camera.h's view_direction
+// through the same pixel centre, so that the GPU's scene and the reference's
+// correspond pixel for pixel.
 #pragma once
 
 #include <glm/mat4x4.hpp>

@@ -51,7 +51,10 @@
 //    plane with the depth test on (GL_LEQUAL, or GL_GEQUAL for reversed Z) and
 //    depth writes off: where the framebuffer's depth buffer holds geometry, the
 //    sky is not drawn (and costs nothing); a framebuffer without a depth buffer
-//    gets the sky everywhere.
+//    gets the sky everywhere. The far plane's depth comes from the caller's
+//    clip control: DepthConvention::kReversedZ needs the context's
+//    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE), as the engine's own reversed-Z
+//    rendering does (the renderer neither sets nor reads it).
 //  - Composite pass (composite()): as the sky pass, plus unit T + 1's
 //    GL_TEXTURE_2D and sampler bindings (the scene texture, read with its own
 //    sampler: the caller's texture parameters are untouched), and the blend

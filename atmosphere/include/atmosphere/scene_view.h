@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <optional>
 
+#include "atmosphere/camera.h"
 #include "atmosphere/result.h"
 
 namespace atmosphere {
@@ -57,6 +58,18 @@ glm::dvec3 camera_world_position(const SceneView& view);
 // The camera's position relative to the planet's centre, in metres, along the
 // world's axes.
 glm::dvec3 camera_planet_position(const SceneView& view, double bottom_radius_m);
+// The SceneView of a camera.h perspective camera (`view.camera.model` must be
+// kPerspective), as an engine would set it up: +z up, metres as world units, the
+// camera at (0, 0, altitude) above a ground at z = 0 (camera_altitude_m), the
+// view matrix from camera.h's frame (forward = direction_from_angles(pitch,
+// yaw), right = (sin yaw, -cos yaw, 0), up = right x forward) and a projection
+// with its horizontal field of view, so that a pixel's ray through the matrices
+// is camera.h's view_direction through the same pixel centre. kReversedZ has an
+// infinite far plane (for glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE)),
+// kStandard its far plane at far_m. near_m, far_m in metres, 0 < near < far.
+SceneView perspective_scene_view(const SkyView& view, DepthConvention depth, double near_m,
+                                 double far_m);
+
 // Checks the fields (finite matrices, a perspective projection, a positive
 // scale, a unit sun direction, a valid altitude or centre). `bottom_radius_m`
 // is the planet's radius (a planet_centre must leave the camera above the
