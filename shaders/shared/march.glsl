@@ -331,8 +331,8 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band,
 // CPU and the tests) runs this function.
 vec3 march_view_ray(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
                     IN(ViewRay) ray, float segment_length, OUT(ViewMarchColumns) columns) {
-  // Read from the uniform buffer once per ray (llvmpipe reloads a uniform
-  // buffer's values at every use; the copy is 12% faster, measured as above).
+  // Read from the uniform buffer once per ray: llvmpipe reloads a uniform
+  // buffer's values at every use.
   AtmosphereParameters atmosphere = u_atmosphere.atmosphere;
   bool shadow_march = u_view.shadow_march != 0;
   float length = max(segment_length, 0.0f);

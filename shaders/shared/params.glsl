@@ -181,10 +181,10 @@ struct ViewParameters {
 // The two blocks, u_atmosphere (AtmosphereUniforms) and u_view (ViewParameters),
 // reach the shared functions differently in the two languages, with the same
 // names in the function bodies. In GLSL they are the uniform blocks themselves
-// (uniforms.glsl), read where they are: a struct argument is copied at every
-// call, and llvmpipe ran the sky pass 2.8x slower when the 4 KiB atmosphere
-// block was passed by value (measured, bench_sky_pass). In C++ they are
-// parameters. A function that reads both declares ATMOSPHERE_UNIFORMS_PARAMS
+// (uniforms.glsl), read where they are: Mesa copies a struct argument at every
+// call (passing the 4 KiB atmosphere block by value cost the sky pass 5% on
+// llvmpipe, measured with bench_sky_pass, single-threaded CPU time; a bigger
+// driver-dependent risk than gain). In C++ they are parameters. A function that reads both declares ATMOSPHERE_UNIFORMS_PARAMS
 // first in its parameter list and is called with ATMOSPHERE_UNIFORMS_ARGS; one
 // that reads only the view, ATMOSPHERE_VIEW_PARAMS and ATMOSPHERE_VIEW_ARGS.
 #ifdef ATMOSPHERE_CPP
