@@ -224,10 +224,7 @@ BENCHMARK_CAPTURE(BM_Composite, rgb_aerial_perspective_height_fog, 5)
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+  if (!run_benchmarks(argc, argv)) return 1;
   std::printf("\n%s, %dx%d, perspective 90 deg, ground from 4 m to 50 km in the lower half\n",
               gpu().context.description().c_str(), kWidth, kHeight);
   print_ratios("composite");

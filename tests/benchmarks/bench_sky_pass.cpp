@@ -91,10 +91,7 @@ BENCHMARK_CAPTURE(BM_TransmittanceTableBuild, spectral24, 24)
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+  if (!run_benchmarks(argc, argv)) return 1;
   std::printf("\n%s, %dx%d, perspective 90 deg, sun 15 deg\n", gpu().context.description().c_str(),
               kWidth, kHeight);
   print_ratios("sky");

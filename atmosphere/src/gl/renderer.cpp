@@ -276,19 +276,24 @@ Result<SkyRenderer> SkyRenderer::create(const GlProcLoader& loader,
                                         const RendererOptions& options) {
   Result<gl::GlApi> api = gl::GlApi::load(loader, "atmosphere renderer");
   if (!api) return Error{api.message()};
-  GLint units = 0;
-  api->GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &units);
-  if (options.texture_unit < 0 || options.texture_unit + 1 >= units) {
-    return Error{"atmosphere renderer: options.texture_unit = " +
-                 std::to_string(options.texture_unit) + " is outside this context's 0.." +
-                 std::to_string(units - 2) + " (the renderer uses that unit and the next)"};
+  // The renderer uses the option's texture unit (binding point) and the next.
+  auto check_pair = [&](const char* field, int value, GLenum limit, const char* what) -> Status {
+    GLint count = 0;
+    api->GetIntegerv(limit, &count);
+    if (value >= 0 && value + 1 < count) return {};
+    return Error{"atmosphere renderer: options." + std::string(field) + " = " +
+                 std::to_string(value) + " is outside this context's 0.." +
+                 std::to_string(count - 2) + " (the renderer uses that " + what + " and the next)"};
+  };
+  if (Status s = check_pair("texture_unit", options.texture_unit,
+                            GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, "unit");
+      !s) {
+    return Error{s.message()};
   }
-  GLint bindings = 0;
-  api->GetIntegerv(GL_MAX_UNIFORM_BUFFER_BINDINGS, &bindings);
-  if (options.uniform_buffer_binding < 0 || options.uniform_buffer_binding + 1 >= bindings) {
-    return Error{"atmosphere renderer: options.uniform_buffer_binding = " +
-                 std::to_string(options.uniform_buffer_binding) + " is outside this context's 0.." +
-                 std::to_string(bindings - 2) + " (the renderer uses that binding and the next)"};
+  if (Status s = check_pair("uniform_buffer_binding", options.uniform_buffer_binding,
+                            GL_MAX_UNIFORM_BUFFER_BINDINGS, "binding");
+      !s) {
+    return Error{s.message()};
   }
   if (options.table_mu_size < 0 || options.table_mu_size == 1 || options.table_r_size < 0 ||
       options.table_r_size == 1) {

@@ -76,6 +76,14 @@ void BM_EmptyPass(benchmark::State& state) {
   g.gl.DeleteProgram(*program);
 }
 
+bool run_benchmarks(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return false;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return true;
+}
+
 void print_ratios(const std::string& prefix) {
   const auto& m = seconds_per_frame();
   const auto empty = m.find("empty");

@@ -38,6 +38,10 @@ void time_frames(benchmark::State& state, const std::string& name,
 // The empty full-screen pass, recorded as "empty".
 void BM_EmptyPass(benchmark::State& state);
 
+// Google Benchmark's main: parses the flags and runs the benchmarks; false on
+// an unrecognised flag.
+bool run_benchmarks(int argc, char** argv);
+
 // Prints every recorded frame whose name starts with `prefix` as ms and as a
 // ratio to the empty pass.
 void print_ratios(const std::string& prefix);
