@@ -165,13 +165,15 @@ class GpuShaderFunctions : public ::testing::Test {
     table_ = new TransmittanceTable(std::move(built).value());
     inputs_ = new Inputs(make_inputs(earth_preset().bottom_radius_m, earth_preset().top_radius_m));
 
-    Result<gl::ShaderSource> vertex = gl::embedded_shader("fullscreen.vert.glsl");
-    ASSERT_TRUE(vertex.ok()) << vertex.message();
     // One band, the RGB mode's (ATMOSPHERE_BANDS is the passes' compile-time band
     // count), and the fog medium tested at run time, for all the atmospheres.
     const std::vector<std::string> defines = {
         "ATMOSPHERE_BANDS 1", "ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)",
-        "ATMOSPHERE_AERIAL_PERSPECTIVE (u_view.aerial_perspective != 0)"};
+        "ATMOSPHERE_AERIAL_PERSPECTIVE (u_view.aerial_perspective != 0)",
+        "ATMOSPHERE_CAMERA_MODEL (u_view.camera_model)",
+        "ATMOSPHERE_OUTPUT_MODE (u_view.output_mode)"};
+    Result<gl::ShaderSource> vertex = gl::embedded_shader("fullscreen.vert.glsl", defines);
+    ASSERT_TRUE(vertex.ok()) << vertex.message();
     gl::ShaderSource fragment{"functions_test.frag.glsl", kTestShader, defines,
                               gl::embedded_shader_files()};
     fragment.includes["shader_test_functions.glsl"] =
@@ -181,6 +183,12 @@ class GpuShaderFunctions : public ::testing::Test {
     program_ = *program;
     gl.UniformBlockBinding(program_, gl.GetUniformBlockIndex(program_, "AtmosphereBlock"), 0);
     gl.UniformBlockBinding(program_, gl.GetUniformBlockIndex(program_, "ViewBlock"), 1);
+  }
+
+  // A suite whose set-up failed must fail each test, not skip it (googletest
+  // marks them skipped, which ctest counts as passing).
+  void SetUp() override {
+    ASSERT_NE(program_, 0u) << "the test program was not built (the set-up's failure is above)";
   }
 
   static void TearDownTestSuite() {

@@ -28,6 +28,7 @@ namespace {  // NOLINT(google-build-namespaces): see above
 #include "shaders/shared/geometry.glsl"
 #include "shaders/shared/march.glsl"
 #include "shaders/shared/media.glsl"
+#include "shaders/shared/sky_view.glsl"
 #include "shaders/shared/transmittance.glsl"
 #include "shaders/shared/view_ray.glsl"
 #pragma GCC diagnostic pop

@@ -12,13 +12,18 @@
 // is compared against the same reference render of each view (the expensive
 // part), one row each.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "atmosphere/colour.h"
 #include "atmosphere/headless.h"
 #include "atmosphere/image_compare.h"
+#include "atmosphere/image_io.h"
 #include "atmosphere/params.h"
 #include "atmosphere/reference.h"
 #include "atmosphere/renderer.h"
@@ -47,6 +52,10 @@ int main(int argc, char** argv) {
   int reference_shadow_samples = ReferenceOptions{}.shadow_samples;
   std::string preset_name = "earth";
   std::vector<double> elevations = {-4, 2, 10, 30, 60, 90};
+  std::string sky = "table";
+  std::string sky_view_size;
+  int sky_view_samples = QualitySettings{}.sky_view_samples;
+  std::string error_images;
   std::vector<double> altitudes = {0, 1000, 10000, 60000, 100000};
   app.add_option("--size", fisheye_size, "Fisheye size (square), pixels")->capture_default_str();
   app.add_option("--equirect-size", equirect_size, "Equirect size WxH")->capture_default_str();
@@ -66,7 +75,24 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset_name)->capture_default_str();
   app.add_option("--elevations", elevations, "Sun elevations, degrees")->capture_default_str();
   app.add_option("--altitudes", altitudes, "Camera altitudes, m")->capture_default_str();
+  app.add_option("--sky", sky, "table (the sky-view table) or march")
+      ->check(CLI::IsMember({"table", "march"}))
+      ->capture_default_str();
+  app.add_option("--sky-view-size", sky_view_size, "Sky-view table WxH (default: the library's)");
+  app.add_option("--sky-view-samples", sky_view_samples, "Sky-view table march intervals")
+      ->capture_default_str();
+  app.add_option("--error-images", error_images,
+                 "Directory for a PNG of each view's relative luminance error (white = 10%)");
   CLI11_PARSE(app, argc, argv);
+  QualitySettings quality;
+  quality.sky = sky == "march" ? SkyMethod::kMarch : SkyMethod::kSkyViewTable;
+  quality.sky_view_samples = sky_view_samples;
+  if (!sky_view_size.empty() &&
+      !parse_size(sky_view_size, &quality.sky_view_width, &quality.sky_view_height)) {
+    std::fprintf(stderr, "atmosphere-compare: --sky-view-size must be WxH, got %s\n",
+                 sky_view_size.c_str());
+    return 2;
+  }
 
   int eq_w = 0;
   int eq_h = 0;
@@ -101,6 +127,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     (void)r.value().set_atmosphere(*params);
+    if (Status s = r.value().set_quality(quality); !s) {
+      std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
+      return 2;
+    }
     if (Status s = r.value().set_colour(m.second); !s) {
       std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
       return 2;
@@ -176,6 +206,27 @@ int main(int argc, char** argv) {
             return 1;
           }
           const ImageDifference d = compare_images(*gpu, ref);
+          if (!error_images.empty()) {
+            Srgb8Image errors(gpu->width, gpu->height, 3);
+            for (int y = 0; y < gpu->height; ++y) {
+              for (int x = 0; x < gpu->width; ++x) {
+                const double a = luminance_of_linear_srgb(glm::dvec3(gpu->at(x, y)));
+                const double e = luminance_of_linear_srgb(glm::dvec3(ref.at(x, y)));
+                const double rel = e > 0.0 ? std::abs(a - e) / e : 0.0;
+                const auto v =
+                    static_cast<std::uint8_t>(std::lround(255.0 * std::min(rel / 0.1, 1.0)));
+                std::uint8_t* p = errors.at(x, y);
+                p[0] = v;
+                p[1] = a > e ? v : 0;  // yellow: too bright; red: too dark
+                p[2] = 0;
+              }
+            }
+            char name[160];
+            std::snprintf(name, sizeof name, "%s/%s_%.0fm_sun%.0f_%s.png", error_images.c_str(),
+                          model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude,
+                          elevation, variants[m].name.c_str());
+            (void)write_png(name, errors);
+          }
           std::printf("%-9s %9.0f %6.1f %-11s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
                       model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,
                       variants[m].name.c_str(), 100 * d.mean_relative_luminance_error,

@@ -11,6 +11,14 @@
 #include "uniforms.glsl"
 #endif
 
+// The camera model the passes are compiled for (a kCamera* code the pass
+// defines: llvmpipe runs every branch of a run-time switch, and computing all
+// four models' directions made the sky-view lookup 2x slower, measured with
+// bench_sky_pass); on the CPU, the view's model.
+#ifdef ATMOSPHERE_CPP
+#define ATMOSPHERE_CAMERA_MODEL (u_view.camera_model)
+#endif
+
 // The position in the camera's image (pixels from its top-left corner) of a
 // fragment at window coordinates `frag` (gl_FragCoord.xy): the camera's image is
 // stretched over the viewport.
@@ -31,6 +39,34 @@ vec3 get_view_space_point(ATMOSPHERE_VIEW_PARAMS vec2 ndc, float z) {
   return vec3(p.x, p.y, p.z) / p.w;
 }
 
+// Whether the camera model's view direction, unnormalised, is an affine
+// function of the image position: then the full-screen triangle's vertices can
+// carry it, interpolated exactly (fullscreen.vert.glsl), and a pixel only
+// normalises it.
+bool is_view_direction_affine(int camera_model) {
+  return camera_model == kCameraPerspective || camera_model == kCameraMatrices;
+}
+
+// The unnormalised view direction through image position `pixel` of an affine
+// model (is_view_direction_affine): for the matrices, the near plane's point
+// (finite also with an infinite far plane) through the inverse projection,
+// whose w is the same across the image, turned to the world; for the angles,
+// forward + sx right + sy up.
+vec3 get_affine_view_direction(ATMOSPHERE_VIEW_PARAMS vec2 pixel) {
+  if (ATMOSPHERE_CAMERA_MODEL == kCameraMatrices) {
+    vec3 p = get_view_space_point(
+        ATMOSPHERE_VIEW_ARGS get_ndc_of_image_position(ATMOSPHERE_VIEW_ARGS pixel),
+        u_view.near_depth);
+    return mat3(u_view.view_to_world) * p;
+  }
+  float w = u_view.image.x;
+  float h = u_view.image.y;
+  float tan_half_fov = u_view.image.z;
+  float sx = (2.0f * pixel.x / w - 1.0f) * tan_half_fov;
+  float sy = (1.0f - 2.0f * pixel.y / h) * tan_half_fov * h / w;
+  return vec3(u_view.forward) + sx * vec3(u_view.right) + sy * vec3(u_view.up);
+}
+
 // The unit view direction through image position `pixel`, in the frame of
 // ViewParameters::camera (camera.h's view_direction for its models). Returns
 // false outside a fisheye's circle.
@@ -38,21 +74,11 @@ bool get_view_direction(ATMOSPHERE_VIEW_PARAMS vec2 pixel, OUT(vec3) direction) 
   float w = u_view.image.x;
   float h = u_view.image.y;
   direction = vec3(0.0f, 0.0f, 1.0f);
-  if (u_view.camera_model == kCameraMatrices) {
-    // Through the near plane's point (always finite, also with an infinite far
-    // plane), from the camera at the view space origin.
-    vec3 p = get_view_space_point(ATMOSPHERE_VIEW_ARGS get_ndc_of_image_position(ATMOSPHERE_VIEW_ARGS pixel), u_view.near_depth);
-    direction = normalize(mat3(u_view.view_to_world) * p);
+  if (is_view_direction_affine(ATMOSPHERE_CAMERA_MODEL)) {
+    direction = normalize(get_affine_view_direction(ATMOSPHERE_VIEW_ARGS pixel));
     return true;
   }
-  if (u_view.camera_model == kCameraPerspective) {
-    float tan_half_fov = u_view.image.z;
-    float sx = (2.0f * pixel.x / w - 1.0f) * tan_half_fov;
-    float sy = (1.0f - 2.0f * pixel.y / h) * tan_half_fov * h / w;
-    direction = normalize(vec3(u_view.forward) + sx * vec3(u_view.right) + sy * vec3(u_view.up));
-    return true;
-  }
-  if (u_view.camera_model == kCameraFisheye) {
+  if (ATMOSPHERE_CAMERA_MODEL == kCameraFisheye) {
     // Equidistant all-sky fisheye: the zenith angle grows linearly with the
     // distance from the centre, pi/2 on the inscribed circle; azimuth
     // atan2(-dx, -dy) puts +x up and +y left.
@@ -88,7 +114,8 @@ bool is_scene_sky(ATMOSPHERE_VIEW_PARAMS float value) {
 float get_scene_distance(ATMOSPHERE_VIEW_PARAMS vec2 pixel, float value) {
   if (u_view.scene_depth == kSceneDistance) return value;
   float z = u_view.scene_depth == kSceneDepthReversed ? value : 2.0f * value - 1.0f;
-  vec3 p = get_view_space_point(ATMOSPHERE_VIEW_ARGS get_ndc_of_image_position(ATMOSPHERE_VIEW_ARGS pixel), z);
+  vec3 p = get_view_space_point(
+      ATMOSPHERE_VIEW_ARGS get_ndc_of_image_position(ATMOSPHERE_VIEW_ARGS pixel), z);
   return length(mat3(u_view.view_to_world) * p) * u_view.metres_per_unit;
 }
 

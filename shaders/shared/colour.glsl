@@ -28,10 +28,18 @@ float srgb_encode(float x) {
   return x <= 0.0031308f ? 12.92f * x : 1.055f * pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
+// The output mode the sky pass is compiled for (a kOutput* code: llvmpipe runs
+// both sides of a run-time test, and the tone map's exp and pow at every pixel
+// of a linear target cost more than the sky-view lookup); on the CPU, the
+// view's.
+#ifdef ATMOSPHERE_CPP
+#define ATMOSPHERE_OUTPUT_MODE (u_view.output_mode)
+#endif
+
 // What a pass writes for linear sRGB `rgb` (cd m^-2): the linear values, or
 // colour.h's tone map 1 - exp(-exposure x) and the sRGB curve for 8-bit targets.
 vec4 get_output_colour(ATMOSPHERE_VIEW_PARAMS vec3 rgb) {
-  if (u_view.output_mode != kOutputToneMappedSrgb) return vec4(rgb.x, rgb.y, rgb.z, 1.0f);
+  if (ATMOSPHERE_OUTPUT_MODE != kOutputToneMappedSrgb) return vec4(rgb.x, rgb.y, rgb.z, 1.0f);
   vec3 mapped = vec3(1.0f) - exp(-u_view.exposure * max(rgb, vec3(0.0f)));
   return vec4(srgb_encode(mapped.x), srgb_encode(mapped.y), srgb_encode(mapped.z), 1.0f);
 }

@@ -89,12 +89,12 @@ struct AtmosphereParameters {
 // The fog (atmosphere/fog.h), wavelength-independent part; its spectra are in
 // AtmosphereBand.
 struct FogParameters {
-  int mode;        // kFog*
-  int distance;    // GL modes: kFogEyePlane or kFogRadial
-  float start;     // kFogLinear: m
-  float end;       // kFogLinear: m (!= start)
-  float density;   // kFogExp, kFogExp2: m^-1
-  float g;         // kFogMedium: Henyey-Greenstein asymmetry parameter
+  int mode;              // kFog*
+  int distance;          // GL modes: kFogEyePlane or kFogRadial
+  float start;           // kFogLinear: m
+  float end;             // kFogLinear: m (!= start)
+  float density;         // kFogExp, kFogExp2: m^-1
+  float g;               // kFogMedium: Henyey-Greenstein asymmetry parameter
   float start_distance;  // kFogMedium: no fog closer along the view ray, m
   // kFogMedium: the fog's column density along a view ray (m) where it ends
   // (fog_cutoff_column_m; a huge number for "never").
@@ -111,7 +111,7 @@ struct FogParameters {
 // One band of up to four wavelengths. Coefficients at density 1 (m^-1), zero for
 // an absent medium and in unused lanes.
 struct AtmosphereBand {
-  vec4 rayleigh_scattering;   // extinction = scattering (no absorption)
+  vec4 rayleigh_scattering;  // extinction = scattering (no absorption)
   vec4 mie_scattering;
   vec4 mie_extinction;        // scattering + absorption
   vec4 ozone_absorption;      // extinction = absorption (no scattering)
@@ -158,14 +158,26 @@ struct ViewParameters {
   vec4 up;
   vec4 viewport;  // x, y, width, height of the target viewport, pixels
   vec4 image;     // the camera image's width and height (pixels), tan(fov / 2), yaw (rad)
-  int camera_model;    // kCamera*
-  int scene_depth;     // kSceneDepth* / kSceneDistance (the composite)
-  int view_samples;    // quadrature intervals along each view ray
-  int shadow_samples;  // intervals along each marched shadow ray
-  int shadow_march;    // 1: march the shadow rays (for comparison), 0: the table
-  int sun_disk;        // 1: draw the sun disk
-  int ground;          // 1: draw the ground
-  int output_mode;     // kOutput*
+  // The sky pass with the sky-view table (sky_view.glsl), for the table's
+  // camera altitude and sun: x the horizon's zenith angle (rad), y and z the
+  // zenith cosines of the sun disk's lower and upper edge; and the disk's
+  // radiance across it, ln L = c0 + c1 x + c2 x^2 per linear sRGB channel (L in
+  // cd m^-2, x in [-1, 1] from the lower edge to the upper).
+  vec4 sky_view_frame;
+  vec4 sun_disk_c0;
+  vec4 sun_disk_c1;
+  vec4 sun_disk_c2;
+  // The aerial-perspective volume (aerial_volume.glsl): x its slices, y the
+  // first slice's distance and z the last's (m); w unused.
+  vec4 aerial_volume;
+  int camera_model;       // kCamera*
+  int scene_depth;        // kSceneDepth* / kSceneDistance (the composite)
+  int view_samples;       // quadrature intervals along each view ray
+  int shadow_samples;     // intervals along each marched shadow ray
+  int shadow_march;       // 1: march the shadow rays (for comparison), 0: the table
+  int sun_disk;           // 1: draw the sun disk
+  int ground;             // 1: draw the ground
+  int output_mode;        // kOutput*
   float exposure;         // kOutputToneMappedSrgb: cd^-1 m^2
   float metres_per_unit;  // kCameraMatrices: metres per world unit
   float near_depth;       // kCameraMatrices: NDC z of the near plane (-1, or 1 reversed)
@@ -173,9 +185,10 @@ struct ViewParameters {
   // The composite: 1 marches the atmosphere (and a fog medium) to each scene
   // point; 0 leaves T = 1, S = 0, so that only a GL fog mode acts.
   int aerial_perspective;
-  int unused0;
-  int unused1;
-  int unused2;
+  // The sky-view table's size in texels (sky_view.glsl).
+  int sky_view_width;
+  int sky_view_height;
+  int aerial_volume_slice;  // the slice a build pass of the volume renders
 };
 
 // The two blocks, u_atmosphere (AtmosphereUniforms) and u_view (ViewParameters),
@@ -184,12 +197,15 @@ struct ViewParameters {
 // (uniforms.glsl), read where they are: Mesa copies a struct argument at every
 // call (passing the 4 KiB atmosphere block by value cost the sky pass 5% on
 // llvmpipe, measured with bench_sky_pass, single-threaded CPU time; a bigger
-// driver-dependent risk than gain). In C++ they are parameters. A function that reads both declares ATMOSPHERE_UNIFORMS_PARAMS
-// first in its parameter list and is called with ATMOSPHERE_UNIFORMS_ARGS; one
-// that reads only the view, ATMOSPHERE_VIEW_PARAMS and ATMOSPHERE_VIEW_ARGS.
+// driver-dependent risk than gain). In C++ they are parameters. A function that reads both declares
+// ATMOSPHERE_UNIFORMS_PARAMS first in its parameter list and is called with
+// ATMOSPHERE_UNIFORMS_ARGS; one that reads only the view, ATMOSPHERE_VIEW_PARAMS and
+// ATMOSPHERE_VIEW_ARGS.
 #ifdef ATMOSPHERE_CPP
-#define ATMOSPHERE_UNIFORMS_PARAMS \
-  const AtmosphereUniforms &u_atmosphere, const ViewParameters &u_view,
+// (A function may read only one of the two: [[maybe_unused]].)
+#define ATMOSPHERE_UNIFORMS_PARAMS                         \
+  [[maybe_unused]] const AtmosphereUniforms &u_atmosphere, \
+      [[maybe_unused]] const ViewParameters &u_view,
 #define ATMOSPHERE_UNIFORMS_ARGS u_atmosphere, u_view,
 #define ATMOSPHERE_VIEW_PARAMS const ViewParameters &u_view,
 #define ATMOSPHERE_VIEW_ARGS u_view,

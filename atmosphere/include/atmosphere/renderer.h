@@ -40,8 +40,9 @@
 //    bindings B and B + 1 (buffer, offset and size).
 //  - Sky pass (draw()): the current program and vertex array binding,
 //    GL_ARRAY_BUFFER; the draw and read framebuffer bindings and the viewport;
-//    the active texture unit, unit T's GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY and
-//    sampler bindings; uniform bindings B, B + 1; the enables GL_BLEND,
+//    the active texture unit, units T's and T + 1's GL_TEXTURE_2D,
+//    GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D and sampler bindings (T + 1: the
+//    sky-view table); uniform bindings B, B + 1; the enables GL_BLEND,
 //    GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
 //    GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE,
 //    GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all disabled while the sky is drawn, so
@@ -55,9 +56,13 @@
 //    clip control: DepthConvention::kReversedZ needs the context's
 //    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE), as the engine's own reversed-Z
 //    rendering does (the renderer neither sets nor reads it).
-//  - Composite pass (composite()): as the sky pass, plus unit T + 1's
-//    GL_TEXTURE_2D and sampler bindings (the scene texture, read with its own
-//    sampler: the caller's texture parameters are untouched), and the blend
+//  - Table builds (draw() and composite(), when the sky-view table or the
+//    aerial-perspective volume is rebuilt): as the sky pass, into the
+//    renderer's own framebuffer, plus units T + 2's and T + 3's bindings.
+//  - Composite pass (composite()): as the sky pass (T + 1: the scene texture,
+//    read with its own sampler: the caller's texture parameters are
+//    untouched), plus units T + 2's and T + 3's bindings (the
+//    aerial-perspective volume) and the blend
 //    functions and equations (glBlendFuncSeparate / glBlendEquationSeparate).
 //    GL_BLEND is enabled with dual-source blending and GL_DEPTH_TEST disabled.
 // A draw writes the colour buffer of the caller's framebuffer (its draw buffer
@@ -74,6 +79,7 @@
 #include "atmosphere/colour.h"
 #include "atmosphere/gl_loader.h"
 #include "atmosphere/params.h"
+#include "atmosphere/quality.h"
 #include "atmosphere/result.h"
 #include "atmosphere/scene_view.h"
 
@@ -198,16 +204,14 @@ struct CompositeOptions {
 };
 
 struct RendererOptions {
-  // The texture units (0-based) the renderer binds its table on (texture_unit)
-  // and the composite's scene texture on (texture_unit + 1) while drawing.
+  // The texture units (0-based) the renderer binds its tables on while
+  // drawing: texture_unit (the transmittance table), texture_unit + 1 (the
+  // sky-view table, or the composite's scene texture), texture_unit + 2 and + 3
+  // (the aerial-perspective volume).
   int texture_unit = 0;
   // The uniform buffer binding points the renderer binds its atmosphere and
   // view blocks to (this and the next).
   int uniform_buffer_binding = 0;
-  // Transmittance table size (texels along mu and along r); 0: the table's
-  // default.
-  int table_mu_size = 0;
-  int table_r_size = 0;
 };
 
 // What the last set_*(), prepare() or draw() call rebuilt and what it skipped.
@@ -219,7 +223,11 @@ struct RenderReport {
   bool uniforms_uploaded = false;  // the atmosphere's uniform buffer was re-sent
   bool drawn = false;              // the sky pass ran
   bool composited = false;         // the composite pass ran
-  double table_build_ms = 0.0;     // CPU time of the last table build
+  bool sky_view_built = false;     // the sky-view table was rebuilt (the sun or the altitude moved)
+  bool sky_view_used = false;      // the sky pass looked the sky up in it (else it marched)
+  bool aerial_volume_built = false;  // the aerial-perspective volume was rebuilt (the view moved)
+  bool aerial_volume_used = false;   // the composite looked it up (else it marched per pixel)
+  double table_build_ms = 0.0;       // CPU time of the last table build
   double table_upload_ms = 0.0;
   int table_mu_size = 0;
   int table_r_size = 0;
@@ -247,6 +255,9 @@ class SkyRenderer {
   // if the parameters differ from the current ones. Needs no current context.
   Status set_atmosphere(const AtmosphereParams& params);
   Status set_colour(const ColourSettings& colour);
+  // The tables' methods, sizes and sample counts (quality.h); what changes is
+  // rebuilt on the next draw.
+  Status set_quality(const QualitySettings& quality);
 
   // Builds whatever is out of date (program, table, uniforms) without drawing.
   Status prepare();
@@ -274,6 +285,7 @@ class SkyRenderer {
   const RenderReport& last_report() const;
   const AtmosphereParams& atmosphere() const;
   const ColourSettings& colour() const;
+  const QualitySettings& quality() const;
   // The GL_VERSION and GL_RENDERER strings of the context.
   std::string gl_description() const;
 

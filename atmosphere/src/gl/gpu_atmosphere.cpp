@@ -61,7 +61,7 @@ Status GpuAtmosphere::upload_table(const TransmittanceTable& t) {
 }
 
 Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSettings& colour,
-                             bool changed, RenderReport& report) {
+                             const QualitySettings& quality, bool changed, RenderReport& report) {
   if (!atmosphere_buffer_) atmosphere_buffer_ = make_buffer(gl_);
   if (!view_buffer_) view_buffer_ = make_buffer(gl_);
   if (!sampler_) {
@@ -73,8 +73,9 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
   }
   if (changed || table_ == nullptr) {
     TransmittanceTableOptions table_options;
-    if (options_.table_mu_size > 0) table_options.width = options_.table_mu_size;
-    if (options_.table_r_size > 0) table_options.height = options_.table_r_size;
+    table_options.width = quality.transmittance_width;
+    table_options.height = quality.transmittance_height;
+    table_options.samples = quality.transmittance_samples;
     Result<TransmittanceTableCache::Lookup> lookup =
         cache_.get(params, colour.wavelengths_nm, table_options);
     if (!lookup) return Error{lookup.message()};
@@ -95,10 +96,10 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
         colour.mode == ColourMode::kRgb
             ? fit_sky_xyz_weights(params, colour.wavelengths_nm).xyz_weights
             : spectrum_to_xyz_weights(colour.wavelengths_nm);
-    const shader::AtmosphereUniforms uniforms = make_atmosphere_uniforms(
-        params, colour.wavelengths_nm, xyz_weights, table_->width, table_->height);
+    uniforms_ = make_atmosphere_uniforms(params, colour.wavelengths_nm, xyz_weights, table_->width,
+                                         table_->height);
     GlStateScope scope(gl_, uniform_upload_state());
-    upload_buffer(gl_, atmosphere_buffer_.get(), &uniforms, sizeof uniforms);
+    upload_buffer(gl_, atmosphere_buffer_.get(), &uniforms_, sizeof uniforms_);
     report.uniforms_uploaded = true;
   }
   report.table_mu_size = table_->width;

@@ -22,8 +22,8 @@ class GpuAtmosphere {
   // `colour` (`changed`: either differs from the last call's), doing only what
   // their change needs, and says what it did in `report`. The caller's GL state
   // is restored (table upload and uniform upload, renderer.h).
-  Status update(const AtmosphereParams& params, const ColourSettings& colour, bool changed,
-                RenderReport& report);
+  Status update(const AtmosphereParams& params, const ColourSettings& colour,
+                const QualitySettings& quality, bool changed, RenderReport& report);
 
   // Uploads one draw's view block (the uniform upload state of renderer.h).
   void upload_view(const shader::ViewParameters& view) const;
@@ -33,6 +33,8 @@ class GpuAtmosphere {
   void bind() const;
 
   const TransmittanceTable* table() const { return table_; }
+  // The atmosphere block as last uploaded.
+  const shader::AtmosphereUniforms& uniforms() const { return uniforms_; }
 
  private:
   Status upload_table(const TransmittanceTable& table);
@@ -45,6 +47,7 @@ class GpuAtmosphere {
   GlName texture_;
   GlName sampler_;
   GlName atmosphere_buffer_;
+  shader::AtmosphereUniforms uniforms_{};
   GlName view_buffer_;
 };
 

@@ -4,7 +4,11 @@
 // passes (passes/: sky, composite), each built when first needed.
 #include "atmosphere/renderer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <glm/geometric.hpp>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -14,9 +18,12 @@
 #include "gl/core/gl_api.h"
 #include "gl/core/gl_objects.h"
 #include "gl/gpu_atmosphere.h"
+#include "gl/passes/aerial_volume_pass.h"
 #include "gl/passes/composite_pass.h"
 #include "gl/passes/sky_pass.h"
+#include "gl/passes/sky_view_pass.h"
 #include "shader_uniforms.h"
+#include "sun_disk.h"
 #include "view_uniforms.h"
 
 namespace atmosphere {
@@ -54,6 +61,14 @@ std::string RenderReport::summary() const {
   s << "; uniforms: " << (uniforms_uploaded ? "uploaded" : "skipped");
   s << "; sky pass: " << (drawn ? "drawn" : "not drawn");
   s << "; composite: " << (composited ? "drawn" : "not drawn");
+  if (drawn) {
+    s << "; sky: " << (sky_view_used ? "sky-view table" : "march");
+    if (sky_view_used) s << (sky_view_built ? " (rebuilt)" : " (reused)");
+  }
+  if (composited) {
+    s << "; aerial perspective: " << (aerial_volume_used ? "volume" : "per pixel");
+    if (aerial_volume_used) s << (aerial_volume_built ? " (rebuilt)" : " (reused)");
+  }
   return s.str();
 }
 
@@ -194,11 +209,36 @@ struct SkyRenderer::Impl {
   AtmosphereParams params = earth_preset();
   std::string params_key;
   ColourSettings colour = ColourSettings::spectral();
-  bool changed = true;  // parameters or colour differ from what the GPU has
+  QualitySettings quality;
+  bool changed = true;  // parameters, colour or quality differ from what the GPU has
+  // Counts the atmosphere block's uploads: a table built from an older block is
+  // out of date.
+  std::uint64_t atmosphere_version = 0;
   std::unique_ptr<gl::GpuAtmosphere> atmosphere;
   gl::GlName vertex_array;
   std::optional<gl::SkyPass> sky;
   std::optional<gl::CompositePass> composite;
+  std::optional<gl::SkyViewTable> sky_view;
+  std::optional<gl::AerialVolume> aerial_volume;
+  // The bytes of the view block the volume was last built for and the
+  // atmosphere block's version: a composite with the same skips the build.
+  std::vector<unsigned char> aerial_volume_key;
+  // What the sky-view table was last built for (its camera altitude, the sun's
+  // zenith cosine, the ground, the atmosphere block): a draw with the same skips
+  // the build.
+  struct SkyViewKey {
+    float r = -1.0f;
+    float h = 0.0f;
+    float mu_s = 2.0f;
+    int ground = -1;
+    std::uint64_t atmosphere_version = 0;
+    bool operator==(const SkyViewKey& o) const {
+      return r == o.r && h == o.h && mu_s == o.mu_s && ground == o.ground &&
+             atmosphere_version == o.atmosphere_version;
+    }
+  };
+  SkyViewKey sky_view_key;
+  SunDiskFit sun_disk;  // for sky_view_key
   RenderReport report;
 
   gl::PassBindings bindings() const {
@@ -207,35 +247,93 @@ struct SkyRenderer::Impl {
 
   // Brings the GPU atmosphere up to date, and builds the sky pass (and, with
   // `composite_pass`, the composite) if it does not exist yet.
-  // Both are built for the colour's number of bands and the kind of fog (and
-  // the composite for whether it marches), and rebuilt when one changes.
-  Status update(bool composite_pass, bool aerial_perspective = true) {
-    if (!atmosphere) atmosphere = std::make_unique<gl::GpuAtmosphere>(gl, options);
-    if (!vertex_array) vertex_array = gl::make_vertex_array(gl);
+  gl::PassVariant base_variant() const {
     gl::PassVariant variant;
     variant.bands = band_count(static_cast<int>(colour.wavelengths_nm.size()));
     variant.fog_medium = params.fog && params.fog->mode == FogMode::kMedium;
-    if (!sky || sky->variant() != variant) {
-      Result<gl::SkyPass> built = gl::SkyPass::create(gl, bindings(), variant);
-      if (!built) return Error{built.message()};
-      sky.reset();
-      sky.emplace(std::move(built).value());
-      report.program_built = true;
-    }
-    gl::PassVariant composite_variant = variant;
-    composite_variant.aerial_perspective = aerial_perspective;
-    if (composite_pass && composite && composite->variant() != composite_variant) {
-      composite.reset();
-    }
-    if (composite_pass && !composite) {
-      Result<gl::CompositePass> built =
-          gl::CompositePass::create(gl, bindings(), composite_variant);
-      if (!built) return Error{built.message()};
-      composite.emplace(std::move(built).value());
-      report.program_built = true;
-    }
-    if (Status s = atmosphere->update(params, colour, changed, report); !s) return s;
+    return variant;
+  }
+
+  // Brings the GPU atmosphere (the transmittance table and the atmosphere
+  // block) up to date.
+  Status update_atmosphere() {
+    if (!atmosphere) atmosphere = std::make_unique<gl::GpuAtmosphere>(gl, options);
+    if (!vertex_array) vertex_array = gl::make_vertex_array(gl);
+    if (Status s = atmosphere->update(params, colour, quality, changed, report); !s) return s;
+    if (report.uniforms_uploaded) ++atmosphere_version;
     changed = false;
+    return {};
+  }
+
+  // The sky pass and the composite are built for a variant (the colour's
+  // number of bands, the kind of fog, the camera model, and what each looks
+  // up), and rebuilt when it changes.
+  template <typename Pass>
+  Status ensure_pass(std::optional<Pass>& pass, const gl::PassVariant& variant) {
+    if (pass && pass->variant() == variant) return {};
+    pass.reset();
+    Result<Pass> built = Pass::create(gl, bindings(), variant);
+    if (!built) return Error{built.message()};
+    pass.emplace(std::move(built).value());
+    report.program_built = true;
+    return {};
+  }
+
+  // Whether the sky of view `v` is looked up in the sky-view table: the quality
+  // asks for it, the sunlight comes from the transmittance table (the shadow
+  // march is a comparison mode of the march), and the camera is in the
+  // atmosphere (the table stands for a camera inside it).
+  bool uses_sky_view(const shader::ViewParameters& v, const DrawOptions& draw_options) const {
+    return quality.sky == SkyMethod::kSkyViewTable &&
+           draw_options.shadow == ShadowMode::kTransmittanceTable &&
+           static_cast<double>(v.camera.w) <= params.top_radius_m - params.bottom_radius_m;
+  }
+
+  // Brings the sky-view table up to date for the view `v` (built if the camera's
+  // altitude, the sun's zenith cosine, the ground or the atmosphere changed).
+  Status update_sky_view(const shader::ViewParameters& v) {
+    const glm::dvec3 camera(v.camera);
+    const glm::dvec3 zenith = glm::normalize(camera);
+    SkyViewKey key;
+    key.r = static_cast<float>(glm::length(camera));
+    key.h = v.camera.w;
+    key.mu_s =
+        static_cast<float>(glm::clamp(glm::dot(zenith, glm::dvec3(v.sun_direction)), -1.0, 1.0));
+    key.ground = v.ground;
+    key.atmosphere_version = atmosphere_version;
+    gl::PassVariant variant = base_variant();
+    if (!sky_view || sky_view->variant() != variant ||
+        sky_view->width() != quality.sky_view_width ||
+        sky_view->height() != quality.sky_view_height) {
+      sky_view.reset();
+      Result<gl::SkyViewTable> created = gl::SkyViewTable::create(
+          gl, bindings(), variant, quality.sky_view_width, quality.sky_view_height);
+      if (!created) return Error{created.message()};
+      sky_view.emplace(std::move(created).value());
+      report.program_built = true;
+      sky_view_key = SkyViewKey{};
+    }
+    if (key == sky_view_key) return {};
+    sun_disk = fit_sun_disk(atmosphere->uniforms(), key.r, key.h, key.mu_s);
+    shader::ViewParameters build{};
+    build.clip_to_view = glm::mat4(1.0f);
+    build.view_to_world = glm::mat4(1.0f);
+    build.camera = glm::vec4(0.0f, 0.0f, key.r, key.h);
+    const float sin_s = std::sqrt(std::max(0.0f, 1.0f - key.mu_s * key.mu_s));
+    build.sun_direction = glm::vec4(sin_s, 0.0f, key.mu_s, 0.0f);
+    build.view_samples = quality.sky_view_samples;
+    build.shadow_samples = 1;
+    build.ground = v.ground;
+    build.sky_view_width = quality.sky_view_width;
+    build.sky_view_height = quality.sky_view_height;
+    build.sky_view_frame = sun_disk.frame;
+    build.metres_per_unit = 1.0f;
+    build.near_depth = -1.0f;
+    build.far_depth = 1.0f;
+    atmosphere->upload_view(build);
+    sky_view->build(*atmosphere, vertex_array.get());
+    sky_view_key = key;
+    report.sky_view_built = true;
     return {};
   }
 
@@ -250,19 +348,127 @@ struct SkyRenderer::Impl {
     report.wavelengths = previous.wavelengths;
   }
 
-  Status draw_sky(const shader::ViewParameters& view, const DrawTarget& target, GLenum depth_func) {
-    if (Status s = update(false); !s) return s;
+  Status draw_sky(shader::ViewParameters view, const DrawTarget& target,
+                  const DrawOptions& draw_options, GLenum depth_func) {
+    const bool table = uses_sky_view(view, draw_options);
+    gl::PassVariant variant = base_variant();
+    variant.camera_model = view.camera_model;
+    variant.sky_view_table = table;
+    variant.output_mode = view.output_mode;
+    if (Status s = ensure_pass(sky, variant); !s) return s;
+    if (Status s = update_atmosphere(); !s) return s;
+    if (table) {
+      if (Status s = update_sky_view(view); !s) return s;
+      view.sky_view_width = quality.sky_view_width;
+      view.sky_view_height = quality.sky_view_height;
+      view.sky_view_frame = sun_disk.frame;
+      view.sun_disk_c0 = sun_disk.c0;
+      view.sun_disk_c1 = sun_disk.c1;
+      view.sun_disk_c2 = sun_disk.c2;
+    }
     atmosphere->upload_view(view);
-    sky->draw(*atmosphere, vertex_array.get(), target, depth_func);
+    sky->draw(*atmosphere, table ? &*sky_view : nullptr, vertex_array.get(), target, depth_func);
     report.drawn = true;
+    report.sky_view_used = table;
     return {};
   }
 
-  Status draw_composite(const shader::ViewParameters& view, const CompositeTarget& target) {
-    if (Status s = update(true, view.aerial_perspective != 0); !s) return s;
+  // Whether the composite of view `v` looks the aerial perspective up in the
+  // volume: the quality asks for it, the view has aerial perspective, and the
+  // sunlight comes from the transmittance table.
+  bool uses_aerial_volume(const shader::ViewParameters& v) const {
+    return quality.aerial == AerialMethod::kVolume && v.aerial_perspective != 0 &&
+           v.shadow_march == 0;
+  }
+
+  // The volume's last slice distance (m) for view `v`: the quality's, or the
+  // longest line of sight inside the atmosphere, the ray that grazes the
+  // ground and leaves through the top.
+  double aerial_volume_last_distance(const shader::ViewParameters& v) const {
+    if (quality.aerial_volume_max_distance_m > 0.0) return quality.aerial_volume_max_distance_m;
+    const double rb = params.bottom_radius_m;
+    const double rt = params.top_radius_m;
+    const double r = rb + static_cast<double>(v.camera.w);
+    return std::sqrt(std::max(r * r - rb * rb, 0.0)) + std::sqrt(rt * rt - rb * rb);
+  }
+
+  // The volume's first slice distance (m): where the densest medium (every
+  // medium at its largest density, the fog included) reaches an optical depth
+  // of 0.01 (aerial_volume.glsl's bound on the linear part before it), within
+  // [1 m, 1 km] and below the last slice.
+  double aerial_volume_first_distance(double last_distance) const {
+    const shader::AtmosphereUniforms& u = atmosphere->uniforms();
+    double extinction = u.fog.mode == shader::kFogMedium ? u.fog.max_extinction : 0.0;
+    double clear = 0.0;
+    for (int k = 0; k < u.atmosphere.band_count; ++k) {
+      const shader::AtmosphereBand& b = u.bands[k];
+      const glm::dvec4 e = glm::dvec4(b.rayleigh_scattering) + glm::dvec4(b.mie_extinction) +
+                           glm::dvec4(b.ozone_absorption);
+      clear = std::max({clear, e.x, e.y, e.z, e.w});
+    }
+    extinction += clear;
+    const double d = extinction > 0.0 ? 0.01 / extinction : 1000.0;
+    return std::min(std::clamp(d, 1.0, 1000.0), 0.5 * last_distance);
+  }
+
+  // Brings the aerial-perspective volume up to date for the composite's view
+  // `v` (rebuilt if the view, the volume's quality or the atmosphere block
+  // changed) and sets `v`'s volume fields.
+  Status update_aerial_volume(shader::ViewParameters& v) {
+    const QualitySettings& q = quality;
+    const double last = aerial_volume_last_distance(v);
+    v.aerial_volume = glm::vec4(static_cast<float>(q.aerial_volume_depth),
+                                static_cast<float>(aerial_volume_first_distance(last)),
+                                static_cast<float>(last), 0.0f);
+    shader::ViewParameters build = v;
+    build.viewport = glm::vec4(0.0f, 0.0f, static_cast<float>(q.aerial_volume_width),
+                               static_cast<float>(q.aerial_volume_height));
+    build.view_samples = q.aerial_volume_samples;
+    build.aerial_volume_slice = 0;
+    gl::PassVariant variant = base_variant();
+    variant.camera_model = v.camera_model;
+    if (!aerial_volume || aerial_volume->variant() != variant ||
+        aerial_volume->width() != q.aerial_volume_width ||
+        aerial_volume->height() != q.aerial_volume_height ||
+        aerial_volume->depth() != q.aerial_volume_depth) {
+      aerial_volume.reset();
+      Result<gl::AerialVolume> created =
+          gl::AerialVolume::create(gl, bindings(), variant, q.aerial_volume_width,
+                                   q.aerial_volume_height, q.aerial_volume_depth);
+      if (!created) return Error{created.message()};
+      aerial_volume.emplace(std::move(created).value());
+      report.program_built = true;
+      aerial_volume_key.clear();
+    }
+    std::vector<unsigned char> key(sizeof build + sizeof atmosphere_version);
+    std::memcpy(key.data(), &build, sizeof build);
+    std::memcpy(key.data() + sizeof build, &atmosphere_version, sizeof atmosphere_version);
+    if (key == aerial_volume_key) return {};
+    aerial_volume->build(*atmosphere, build, vertex_array.get());
+    aerial_volume_key = std::move(key);
+    report.aerial_volume_built = true;
+    return {};
+  }
+
+  Status draw_composite(shader::ViewParameters view, const CompositeTarget& target) {
+    const bool volume = uses_aerial_volume(view);
+    gl::PassVariant variant = base_variant();
+    variant.camera_model = view.camera_model;
+    variant.aerial_perspective = view.aerial_perspective != 0;
+    variant.aerial_volume = volume;
+    if (Status s = ensure_pass(composite, variant); !s) return s;
+    if (Status s = update_atmosphere(); !s) return s;
+    if (volume) {
+      if (Status s = update_aerial_volume(view); !s) return s;
+    }
     atmosphere->upload_view(view);
-    if (Status s = composite->draw(*atmosphere, vertex_array.get(), target); !s) return s;
+    if (Status s = composite->draw(*atmosphere, volume ? &*aerial_volume : nullptr,
+                                   vertex_array.get(), target);
+        !s) {
+      return s;
+    }
     report.composited = true;
+    report.aerial_volume_used = volume;
     return {};
   }
 };
@@ -276,30 +482,26 @@ Result<SkyRenderer> SkyRenderer::create(const GlProcLoader& loader,
                                         const RendererOptions& options) {
   Result<gl::GlApi> api = gl::GlApi::load(loader, "atmosphere renderer");
   if (!api) return Error{api.message()};
-  // The renderer uses the option's texture unit (binding point) and the next.
-  auto check_pair = [&](const char* field, int value, GLenum limit, const char* what) -> Status {
+  // The renderer uses `used` texture units (binding points) from the option's.
+  auto check_range = [&](const char* field, int value, int used, GLenum limit,
+                         const char* what) -> Status {
     GLint count = 0;
     api->GetIntegerv(limit, &count);
-    if (value >= 0 && value + 1 < count) return {};
+    if (value >= 0 && value + used <= count) return {};
     return Error{"atmosphere renderer: options." + std::string(field) + " = " +
                  std::to_string(value) + " is outside this context's 0.." +
-                 std::to_string(count - 2) + " (the renderer uses that " + what + " and the next)"};
+                 std::to_string(count - used) + " (the renderer uses that " + what + " and the " +
+                 std::to_string(used - 1) + " after it)"};
   };
-  if (Status s = check_pair("texture_unit", options.texture_unit,
-                            GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, "unit");
+  if (Status s = check_range("texture_unit", options.texture_unit, 4,
+                             GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, "unit");
       !s) {
     return Error{s.message()};
   }
-  if (Status s = check_pair("uniform_buffer_binding", options.uniform_buffer_binding,
-                            GL_MAX_UNIFORM_BUFFER_BINDINGS, "binding");
+  if (Status s = check_range("uniform_buffer_binding", options.uniform_buffer_binding, 2,
+                             GL_MAX_UNIFORM_BUFFER_BINDINGS, "binding");
       !s) {
     return Error{s.message()};
-  }
-  if (options.table_mu_size < 0 || options.table_mu_size == 1 || options.table_r_size < 0 ||
-      options.table_r_size == 1) {
-    return Error{
-        "atmosphere renderer: options.table_mu_size / table_r_size must be 0 (the "
-        "default) or >= 2"};
   }
   auto impl = std::make_unique<Impl>();
   impl->gl = *api;
@@ -334,10 +536,28 @@ Status SkyRenderer::set_colour(const ColourSettings& colour) {
   return {};
 }
 
+Status SkyRenderer::set_quality(const QualitySettings& quality) {
+  Impl& m = *impl_;
+  m.begin_report();
+  if (Status s = validate(quality); !s) return Error{"atmosphere renderer: " + s.message()};
+  const QualitySettings& q = m.quality;
+  const bool same_table = q.transmittance_width == quality.transmittance_width &&
+                          q.transmittance_height == quality.transmittance_height &&
+                          q.transmittance_samples == quality.transmittance_samples;
+  if (!same_table) m.changed = true;
+  if (q.sky_view_samples != quality.sky_view_samples) m.sky_view_key = {};
+  m.quality = quality;
+  return {};
+}
+
 Status SkyRenderer::prepare() {
   Impl& m = *impl_;
   m.begin_report();
-  return m.update(false);
+  // The programs of an engine's camera; a draw with another builds its own.
+  gl::PassVariant variant = m.base_variant();
+  variant.camera_model = shader::kCameraMatrices;
+  if (Status s = m.ensure_pass(m.sky, variant); !s) return s;
+  return m.update_atmosphere();
 }
 
 Status SkyRenderer::draw(const SkyView& view, const DrawTarget& target,
@@ -352,7 +572,7 @@ Status SkyRenderer::draw(const SkyView& view, const DrawTarget& target,
   shader::ViewParameters v =
       make_view_parameters(m.params.bottom_radius_m, view, rect_of(target.viewport));
   set_draw_options(v, options);
-  return m.draw_sky(v, target, 0);
+  return m.draw_sky(v, target, options, 0);
 }
 
 Status SkyRenderer::draw(const SceneView& view, const DrawTarget& target,
@@ -367,7 +587,8 @@ Status SkyRenderer::draw(const SceneView& view, const DrawTarget& target,
   shader::ViewParameters v =
       make_view_parameters(m.params.bottom_radius_m, view, rect_of(target.viewport));
   set_draw_options(v, options);
-  return m.draw_sky(v, target, view.depth == DepthConvention::kReversedZ ? GL_GEQUAL : GL_LEQUAL);
+  return m.draw_sky(v, target, options,
+                    view.depth == DepthConvention::kReversedZ ? GL_GEQUAL : GL_LEQUAL);
 }
 
 Status SkyRenderer::composite(const SceneView& view, const CompositeTarget& target,
@@ -407,6 +628,7 @@ Status SkyRenderer::composite(const SkyView& view, const CompositeTarget& target
 const RenderReport& SkyRenderer::last_report() const { return impl_->report; }
 const AtmosphereParams& SkyRenderer::atmosphere() const { return impl_->params; }
 const ColourSettings& SkyRenderer::colour() const { return impl_->colour; }
+const QualitySettings& SkyRenderer::quality() const { return impl_->quality; }
 std::string SkyRenderer::gl_description() const {
   return impl_->gl.version_string + ", " + impl_->gl.renderer_string;
 }

@@ -109,7 +109,8 @@ typedef void(APIENTRYP GlDrawArraysProc)(GLenum mode, GLint first, GLsizei count
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                             \
   X(PFNGLDEPTHMASKPROC, DepthMask)                             \
   X(PFNGLSAMPLERPARAMETERFPROC, SamplerParameterf)             \
-  X(PFNGLTEXSUBIMAGE3DPROC, TexSubImage3D)
+  X(PFNGLTEXSUBIMAGE3DPROC, TexSubImage3D)                     \
+  X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, FramebufferTextureLayer)
 
 // One renderer's table of GL entry points. Function pointers are valid for the
 // context (or share group) that was current when the table was loaded.

@@ -24,6 +24,7 @@ GlStateScope::GlStateScope(const GlApi& gl, GlStateDeclaration declaration)
       gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
       gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &b.texture_2d);
       gl.GetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &b.texture_2d_array);
+      gl.GetIntegerv(GL_TEXTURE_BINDING_3D, &b.texture_3d);
       gl.GetIntegerv(GL_SAMPLER_BINDING, &b.sampler);
       units_.push_back(b);
     }
@@ -87,6 +88,7 @@ GlStateScope::~GlStateScope() {
     gl.ActiveTexture(GL_TEXTURE0 + unit);
     gl.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(units_[i].texture_2d));
     gl.BindTexture(GL_TEXTURE_2D_ARRAY, static_cast<GLuint>(units_[i].texture_2d_array));
+    gl.BindTexture(GL_TEXTURE_3D, static_cast<GLuint>(units_[i].texture_3d));
     gl.BindSampler(unit, static_cast<GLuint>(units_[i].sampler));
   }
   if (!units_.empty()) gl.ActiveTexture(static_cast<GLenum>(active_texture_));

@@ -28,8 +28,8 @@ struct GlStateDeclaration {
   bool vertex_array = false;  // the vertex array and GL_ARRAY_BUFFER bindings
   bool framebuffers = false;  // the draw and read framebuffer bindings
   bool viewport = false;
-  // The texture units (0-based) whose GL_TEXTURE_2D and GL_TEXTURE_2D_ARRAY
-  // bindings and sampler binding it changes (and then the active texture unit).
+  // The texture units (0-based) whose GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY and
+  // GL_TEXTURE_3D bindings and sampler binding it changes (and then the active texture unit).
   std::vector<int> texture_units;
   // Indexed GL_UNIFORM_BUFFER binding points [first, first + count) (buffer,
   // offset, size) and the generic GL_UNIFORM_BUFFER binding.
@@ -52,6 +52,7 @@ class GlStateScope {
   struct UnitBindings {
     GLint texture_2d = 0;
     GLint texture_2d_array = 0;
+    GLint texture_3d = 0;
     GLint sampler = 0;
   };
   struct UniformBinding {

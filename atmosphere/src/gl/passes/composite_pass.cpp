@@ -1,14 +1,18 @@
 #include "gl/passes/composite_pass.h"
 
 #include <string>
+#include <vector>
 
 namespace atmosphere::gl {
 
 Result<CompositePass> CompositePass::create(const GlApi& gl, const PassBindings& bindings,
                                             const PassVariant& variant) {
-  Result<GlName> program = build_full_screen_program(
-      gl, "composite.frag.glsl", variant, bindings,
-      {{"u_transmittance", bindings.texture_unit}, {"u_scene_depth", bindings.texture_unit + 1}});
+  Result<GlName> program =
+      build_full_screen_program(gl, "composite.frag.glsl", variant, bindings,
+                                {{"u_transmittance", bindings.texture_unit},
+                                 {"u_scene_depth", bindings.texture_unit + 1},
+                                 {"u_aerial_inscatter", bindings.texture_unit + 2},
+                                 {"u_aerial_transmittance", bindings.texture_unit + 3}});
   if (!program) return Error{program.message()};
   // The scene texture is read with texelFetch, exactly, whatever the caller's
   // texture parameters say (a depth texture may compare: the sampler turns that
@@ -22,12 +26,13 @@ Result<CompositePass> CompositePass::create(const GlApi& gl, const PassBindings&
   return pass;
 }
 
-Status CompositePass::draw(const GpuAtmosphere& atmosphere, GLuint vertex_array,
-                           const CompositeTarget& target) const {
+Status CompositePass::draw(const GpuAtmosphere& atmosphere, const AerialVolume* volume,
+                           GLuint vertex_array, const CompositeTarget& target) const {
   const GlApi& gl = *gl_;
   const int scene_unit = bindings_.texture_unit + 1;
-  GlStateScope scope(gl,
-                     full_screen_pass_state(bindings_, {bindings_.texture_unit, scene_unit}, true));
+  std::vector<int> units = {bindings_.texture_unit, scene_unit};
+  if (volume != nullptr) units.insert(units.end(), {scene_unit + 1, scene_unit + 2});
+  GlStateScope scope(gl, full_screen_pass_state(bindings_, units, true));
   begin_full_screen_pass(gl, target.framebuffer, target.viewport, program_.get(), vertex_array);
   // Dual-source blending writes one draw buffer (GL_MAX_DUAL_SOURCE_DRAW_BUFFERS
   // is 1 on every implementation seen); more would be GL_INVALID_OPERATION.
@@ -50,6 +55,7 @@ Status CompositePass::draw(const GpuAtmosphere& atmosphere, GLuint vertex_array,
   gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + scene_unit));
   gl.BindTexture(GL_TEXTURE_2D, target.scene_texture);
   gl.BindSampler(static_cast<GLuint>(scene_unit), scene_sampler_.get());
+  if (volume != nullptr) volume->bind(scene_unit + 1);
   draw_full_screen_triangle(gl);
   return {};
 }

@@ -5,6 +5,7 @@
 
 #include "atmosphere/renderer.h"
 #include "gl/gpu_atmosphere.h"
+#include "gl/passes/aerial_volume_pass.h"
 #include "gl/passes/full_screen_pass.h"
 
 namespace atmosphere::gl {
@@ -16,9 +17,10 @@ class CompositePass {
   const PassVariant& variant() const { return variant_; }
 
   // Composites into `target` with the view block already uploaded; the scene
-  // texture is read on texture unit bindings.texture_unit + 1. An error if the
+  // texture is read on texture unit bindings.texture_unit + 1 and, for a
+  // variant with aerial_volume, `volume` on the next two. An error if the
   // framebuffer has more than one draw buffer.
-  Status draw(const GpuAtmosphere& atmosphere, GLuint vertex_array,
+  Status draw(const GpuAtmosphere& atmosphere, const AerialVolume* volume, GLuint vertex_array,
               const CompositeTarget& target) const;
 
  private:

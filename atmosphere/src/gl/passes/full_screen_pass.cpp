@@ -32,7 +32,11 @@ Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fra
       "ATMOSPHERE_BANDS " + std::to_string(variant.bands),
       std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false"),
       std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") +
-          (variant.aerial_perspective ? "true" : "false")};
+          (variant.aerial_perspective ? "true" : "false"),
+      std::string("ATMOSPHERE_AERIAL_VOLUME ") + (variant.aerial_volume ? "true" : "false"),
+      std::string("ATMOSPHERE_SKY_VIEW_TABLE ") + (variant.sky_view_table ? "true" : "false"),
+      "ATMOSPHERE_CAMERA_MODEL " + std::to_string(variant.camera_model),
+      "ATMOSPHERE_OUTPUT_MODE " + std::to_string(variant.output_mode)};
   Result<ShaderSource> vertex = embedded_shader("fullscreen.vert.glsl", defines);
   if (!vertex) return Error{vertex.message()};
   Result<ShaderSource> fragment = embedded_shader(fragment_name, defines);

@@ -24,16 +24,25 @@ struct PassBindings {
 };
 
 // What a pass's program is compiled for (the shared source's compile-time
-// ATMOSPHERE_BANDS, ATMOSPHERE_FOG_MEDIUM and ATMOSPHERE_AERIAL_PERSPECTIVE): the
-// number of bands of wavelengths, whether the fog medium is on, and whether the
-// composite marches the atmosphere.
+// ATMOSPHERE_BANDS, ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_AERIAL_PERSPECTIVE,
+// ATMOSPHERE_AERIAL_VOLUME, ATMOSPHERE_SKY_VIEW_TABLE, ATMOSPHERE_CAMERA_MODEL
+// and ATMOSPHERE_OUTPUT_MODE): the number of bands of wavelengths, whether the
+// fog medium is on, whether the composite has aerial perspective and whether it
+// looks it up in the aerial-perspective volume (else marches), whether the sky
+// pass looks the sky up in the sky-view table, the camera model and the output.
 struct PassVariant {
   int bands = 1;
   bool fog_medium = false;
   bool aerial_perspective = true;
+  bool aerial_volume = false;
+  bool sky_view_table = false;
+  int camera_model = 0;  // a kCamera* code (ATMOSPHERE_CAMERA_MODEL, camera.glsl)
+  int output_mode = 0;   // a kOutput* code (ATMOSPHERE_OUTPUT_MODE, colour.glsl)
   bool operator==(const PassVariant& o) const {
     return bands == o.bands && fog_medium == o.fog_medium &&
-           aerial_perspective == o.aerial_perspective;
+           aerial_perspective == o.aerial_perspective && aerial_volume == o.aerial_volume &&
+           sky_view_table == o.sky_view_table && camera_model == o.camera_model &&
+           output_mode == o.output_mode;
   }
   bool operator!=(const PassVariant& o) const { return !(*this == o); }
 };

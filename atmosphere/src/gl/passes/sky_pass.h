@@ -5,6 +5,7 @@
 #include "atmosphere/renderer.h"
 #include "gl/gpu_atmosphere.h"
 #include "gl/passes/full_screen_pass.h"
+#include "gl/passes/sky_view_pass.h"
 
 namespace atmosphere::gl {
 
@@ -17,8 +18,10 @@ class SkyPass {
   // Draws into `target` with the view block already uploaded. `depth_func`: 0
   // draws every pixel; GL_LEQUAL or GL_GEQUAL draws (at the far plane, see
   // fullscreen.vert.glsl) only where the framebuffer's depth test passes.
-  void draw(const GpuAtmosphere& atmosphere, GLuint vertex_array, const DrawTarget& target,
-            GLenum depth_func) const;
+  // `sky_view`: the table a variant with sky_view_table looks up (on texture
+  // unit bindings.texture_unit + 1).
+  void draw(const GpuAtmosphere& atmosphere, const SkyViewTable* sky_view, GLuint vertex_array,
+            const DrawTarget& target, GLenum depth_func) const;
 
  private:
   SkyPass(const GlApi& gl, const PassBindings& bindings, GlName program)
