@@ -35,7 +35,7 @@ void main() {
     vec2 uv =
         get_sky_view_uv(u_view.sky_view_frame.x, mu, get_azimuth_from_sun(zenith, direction, sun),
                         meets_ground, u_view.sky_view_width, u_view.sky_view_height);
-    rgb = vec3(texture(u_sky_view, vec3(uv, 0.0f)));
+    rgb = vec3(texture(u_sky_view, uv));
     // The disk in closed form, without a branch (llvmpipe runs both sides of one,
     // and this one made the whole pass 1.8x slower, measured with bench_sky_pass).
     bool in_disk = u_view.sun_disk != 0 && !meets_ground &&

@@ -5,6 +5,18 @@
 
 #include "params.glsl"
 
+// Whether each medium is present: on the GPU compile-time constants the passes
+// define (they are built per set of media), so that an absent medium's density
+// profiles (an exponential and a tent per march node: llvmpipe evaluates both
+// sides of the profile's type test) and phase function are compiled out. On the
+// CPU always true: an absent medium's coefficients are zero, so the results
+// are the same.
+#ifdef ATMOSPHERE_CPP
+#define ATMOSPHERE_RAYLEIGH true
+#define ATMOSPHERE_MIE true
+#define ATMOSPHERE_OZONE true
+#endif
+
 // ---------------------------------------------------------------------------
 // Density profiles
 // ---------------------------------------------------------------------------
@@ -20,11 +32,13 @@ float get_profile_density(IN(DensityProfile) profile, float altitude) {
   return clamp(density, 0.0f, 1.0f);
 }
 
-// Relative densities (Rayleigh, Mie, ozone) at an altitude.
+// Relative densities (Rayleigh, Mie, ozone) at an altitude (0 for an absent
+// medium).
 vec3 get_densities(IN(AtmosphereParameters) atmosphere, float altitude) {
-  return vec3(get_profile_density(atmosphere.rayleigh_density, altitude),
-              get_profile_density(atmosphere.mie_density, altitude),
-              get_profile_density(atmosphere.ozone_density, altitude));
+  return vec3(
+      ATMOSPHERE_RAYLEIGH ? get_profile_density(atmosphere.rayleigh_density, altitude) : 0.0f,
+      ATMOSPHERE_MIE ? get_profile_density(atmosphere.mie_density, altitude) : 0.0f,
+      ATMOSPHERE_OZONE ? get_profile_density(atmosphere.ozone_density, altitude) : 0.0f);
 }
 
 // Extinction coefficient (m^-1) of one band for relative densities rho.
@@ -61,6 +75,7 @@ float cornette_shanks_phase_function(float g, float nu) {
 }
 
 float mie_phase_function(IN(AtmosphereParameters) atmosphere, float nu) {
+  if (!ATMOSPHERE_MIE) return 0.0f;
   return atmosphere.mie_phase_model == kPhaseCornetteShanks
              ? cornette_shanks_phase_function(atmosphere.mie_g, nu)
              : henyey_greenstein_phase_function(atmosphere.mie_g, nu);

@@ -4,7 +4,7 @@
 // mapping of this file's own), so that the sky pass is one lookup per pixel
 // plus the sun disk. Rules of the shared source: see geometry.glsl.
 //
-// The table is `width` x `height` texels (one layer of a 2D array texture):
+// The table is `width` x `height` texels (a 2D texture):
 //  - Columns: phi, the azimuth of the view direction from the sun's, in [0,
 //    pi] (the sky is symmetric about the sun's vertical plane), as u = sqrt(phi
 //    / pi): texels crowd toward the sun, whose aureole (the aerosols' forward

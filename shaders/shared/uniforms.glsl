@@ -13,6 +13,6 @@ layout(std140) uniform ViewBlock { ViewParameters u_view; };
 uniform sampler2DArray u_transmittance;
 // The sky-view table (sky_view.glsl), one layer, for the sky pass that looks it
 // up.
-uniform sampler2DArray u_sky_view;
+uniform sampler2D u_sky_view;
 
 #endif  // ATMOSPHERE_UNIFORMS_GLSL

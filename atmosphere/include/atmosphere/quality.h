@@ -29,7 +29,7 @@ enum class AerialMethod {
 };
 
 struct QualitySettings {
-  SkyMethod sky = SkyMethod::kMarch;
+  SkyMethod sky = SkyMethod::kSkyViewTable;
   // The sky-view table: texels of azimuth from the sun, [2, 4096]; texels of
   // zenith angle, even, [2, 4096] (half above the horizon, half below); march
   // intervals per texel, [1, 1024].

@@ -58,7 +58,9 @@
 //    rendering does (the renderer neither sets nor reads it).
 //  - Table builds (draw() and composite(), when the sky-view table or the
 //    aerial-perspective volume is rebuilt): as the sky pass, into the
-//    renderer's own framebuffer, plus units T + 2's and T + 3's bindings.
+//    renderer's own framebuffer, plus units T + 2's and T + 3's bindings and,
+//    when a table's storage is first allocated, the unpack state of the table
+//    upload.
 //  - Composite pass (composite()): as the sky pass (T + 1: the scene texture,
 //    read with its own sampler: the caller's texture parameters are
 //    untouched), plus units T + 2's and T + 3's bindings (the
@@ -227,7 +229,15 @@ struct RenderReport {
   bool sky_view_used = false;      // the sky pass looked the sky up in it (else it marched)
   bool aerial_volume_built = false;  // the aerial-perspective volume was rebuilt (the view moved)
   bool aerial_volume_used = false;   // the composite looked it up (else it marched per pixel)
-  double table_build_ms = 0.0;       // CPU time of the last table build
+  // composite() drew nothing: without aerial perspective and without a GL fog
+  // mode it has no effect on the scene.
+  bool composite_skipped = false;
+  // The programs that ran: what they were compiled for (bands, media, camera,
+  // output, lookups), e.g. "bands 1, media rayleigh+mie+ozone, camera
+  // perspective, output linear, sky-view table".
+  std::string sky_variant;
+  std::string composite_variant;
+  double table_build_ms = 0.0;  // CPU time of the last table build
   double table_upload_ms = 0.0;
   int table_mu_size = 0;
   int table_r_size = 0;

@@ -60,7 +60,10 @@ std::string RenderReport::summary() const {
   s << "; program: " << (program_built ? "rebuilt" : "skipped");
   s << "; uniforms: " << (uniforms_uploaded ? "uploaded" : "skipped");
   s << "; sky pass: " << (drawn ? "drawn" : "not drawn");
-  s << "; composite: " << (composited ? "drawn" : "not drawn");
+  s << "; composite: "
+    << (composited          ? "drawn"
+        : composite_skipped ? "skipped (no effect)"
+                            : "not drawn");
   if (drawn) {
     s << "; sky: " << (sky_view_used ? "sky-view table" : "march");
     if (sky_view_used) s << (sky_view_built ? " (rebuilt)" : " (reused)");
@@ -69,6 +72,8 @@ std::string RenderReport::summary() const {
     s << "; aerial perspective: " << (aerial_volume_used ? "volume" : "per pixel");
     if (aerial_volume_used) s << (aerial_volume_built ? " (rebuilt)" : " (reused)");
   }
+  if (drawn) s << "; sky program: " << sky_variant;
+  if (composited) s << "; composite program: " << composite_variant;
   return s.str();
 }
 
@@ -201,6 +206,19 @@ void set_composite_options(shader::ViewParameters& v, const CompositeOptions& op
                                                          : shader::kSceneDepthStandard;
 }
 
+// The atmosphere block without its GL fog mode (mode, distance, start, end,
+// density, colour), which the tables do not depend on.
+shader::AtmosphereUniforms without_gl_fog(shader::AtmosphereUniforms u) {
+  shader::FogParameters& fog = u.fog;
+  if (fog.mode != shader::kFogMedium) fog.mode = shader::kFogNone;
+  fog.distance = 0;
+  fog.start = 0.0f;
+  fog.end = 0.0f;
+  fog.density = 0.0f;
+  fog.colour = glm::vec4(0.0f);
+  return u;
+}
+
 }  // namespace
 
 struct SkyRenderer::Impl {
@@ -211,9 +229,12 @@ struct SkyRenderer::Impl {
   ColourSettings colour = ColourSettings::spectral();
   QualitySettings quality;
   bool changed = true;  // parameters, colour or quality differ from what the GPU has
-  // Counts the atmosphere block's uploads: a table built from an older block is
-  // out of date.
+  // Counts the changes of what the sky-view table and the aerial-perspective
+  // volume depend on in the atmosphere block (all of it but the GL fog modes,
+  // which act on scene points in the composite only): a table built from an
+  // older version is out of date.
   std::uint64_t atmosphere_version = 0;
+  shader::AtmosphereUniforms lit_uniforms{};  // the block at that version, without_gl_fog
   std::unique_ptr<gl::GpuAtmosphere> atmosphere;
   gl::GlName vertex_array;
   std::optional<gl::SkyPass> sky;
@@ -250,6 +271,9 @@ struct SkyRenderer::Impl {
   gl::PassVariant base_variant() const {
     gl::PassVariant variant;
     variant.bands = band_count(static_cast<int>(colour.wavelengths_nm.size()));
+    variant.rayleigh = params.rayleigh.has_value();
+    variant.mie = params.mie.has_value();
+    variant.ozone = params.ozone.has_value();
     variant.fog_medium = params.fog && params.fog->mode == FogMode::kMedium;
     return variant;
   }
@@ -260,7 +284,13 @@ struct SkyRenderer::Impl {
     if (!atmosphere) atmosphere = std::make_unique<gl::GpuAtmosphere>(gl, options);
     if (!vertex_array) vertex_array = gl::make_vertex_array(gl);
     if (Status s = atmosphere->update(params, colour, quality, changed, report); !s) return s;
-    if (report.uniforms_uploaded) ++atmosphere_version;
+    if (report.uniforms_uploaded) {
+      shader::AtmosphereUniforms lit = without_gl_fog(atmosphere->uniforms());
+      if (std::memcmp(&lit, &lit_uniforms, sizeof lit) != 0) {
+        lit_uniforms = lit;
+        ++atmosphere_version;
+      }
+    }
     changed = false;
     return {};
   }
@@ -370,6 +400,7 @@ struct SkyRenderer::Impl {
     sky->draw(*atmosphere, table ? &*sky_view : nullptr, vertex_array.get(), target, depth_func);
     report.drawn = true;
     report.sky_view_used = table;
+    report.sky_variant = variant.describe();
     return {};
   }
 
@@ -451,6 +482,11 @@ struct SkyRenderer::Impl {
   }
 
   Status draw_composite(shader::ViewParameters view, const CompositeTarget& target) {
+    const bool gl_fog = params.fog && params.fog->mode != FogMode::kMedium;
+    if (view.aerial_perspective == 0 && !gl_fog) {
+      report.composite_skipped = true;
+      return {};
+    }
     const bool volume = uses_aerial_volume(view);
     gl::PassVariant variant = base_variant();
     variant.camera_model = view.camera_model;
@@ -469,6 +505,7 @@ struct SkyRenderer::Impl {
     }
     report.composited = true;
     report.aerial_volume_used = volume;
+    report.composite_variant = variant.describe();
     return {};
   }
 };

@@ -38,7 +38,11 @@ Result<AerialVolume> AerialVolume::create(const GlApi& gl, const PassBindings& b
   GlStateDeclaration declared;
   declared.texture_units = {bindings.texture_unit + 2};
   declared.framebuffers = true;
+  // The storage is allocated without data, but a caller's pixel unpack buffer
+  // would be read from: it is unbound (and restored) for the allocation.
+  declared.unpack = true;
   GlStateScope scope(gl, declared);
+  set_default_unpack_state(gl);
   gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + bindings.texture_unit + 2));
   for (const GlName* texture : {&volume.inscatter_, &volume.transmittance_}) {
     gl.BindTexture(GL_TEXTURE_3D, texture->get());
@@ -58,7 +62,7 @@ Result<AerialVolume> AerialVolume::create(const GlApi& gl, const PassBindings& b
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     return Error{
         "atmosphere renderer: the aerial-perspective volume's framebuffer is incomplete "
-        "(status 0x" +
+        "(status " +
         std::to_string(status) + ")"};
   }
   if (Status s = check_gl_errors(gl, "creating the aerial-perspective volume"); !s) {

@@ -1,5 +1,7 @@
 #include "gl/passes/full_screen_pass.h"
 
+#include <utility>
+
 #include "gl/core/shader_library.h"
 #include "shader_types.h"
 
@@ -23,20 +25,45 @@ Status bind_block(const GlApi& gl, GLuint program, const std::string& program_na
   return {};
 }
 
+const char* flag(bool on) { return on ? "true" : "false"; }
+
 }  // namespace
+
+std::vector<std::string> PassVariant::defines() const {
+  return {"ATMOSPHERE_BANDS " + std::to_string(bands),
+          std::string("ATMOSPHERE_RAYLEIGH ") + flag(rayleigh),
+          std::string("ATMOSPHERE_MIE ") + flag(mie),
+          std::string("ATMOSPHERE_OZONE ") + flag(ozone),
+          std::string("ATMOSPHERE_FOG_MEDIUM ") + flag(fog_medium),
+          std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") + flag(aerial_perspective),
+          std::string("ATMOSPHERE_AERIAL_VOLUME ") + flag(aerial_volume),
+          std::string("ATMOSPHERE_SKY_VIEW_TABLE ") + flag(sky_view_table),
+          "ATMOSPHERE_CAMERA_MODEL " + std::to_string(camera_model),
+          "ATMOSPHERE_OUTPUT_MODE " + std::to_string(output_mode)};
+}
+
+std::string PassVariant::describe() const {
+  std::string media;
+  for (const auto& [on, name] : {std::pair{rayleigh, "rayleigh"}, std::pair{mie, "mie"},
+                                 std::pair{ozone, "ozone"}, std::pair{fog_medium, "fog"}}) {
+    if (on) media += (media.empty() ? "" : "+") + std::string(name);
+  }
+  static const char* const kCameras[] = {"perspective", "fisheye", "equirect", "matrices"};
+  static const char* const kOutputs[] = {"linear", "tone-mapped sRGB", "view direction"};
+  std::string text =
+      "bands " + std::to_string(bands) + ", media " + (media.empty() ? "none" : media) +
+      ", camera " + (camera_model >= 0 && camera_model < 4 ? kCameras[camera_model] : "?") +
+      ", output " + (output_mode >= 0 && output_mode < 3 ? kOutputs[output_mode] : "?");
+  if (sky_view_table) text += ", sky-view table";
+  if (!aerial_perspective) text += ", no aerial perspective";
+  if (aerial_volume) text += ", aerial-perspective volume";
+  return text;
+}
 
 Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
                                          const PassVariant& variant, const PassBindings& bindings,
                                          const std::vector<std::pair<std::string, int>>& samplers) {
-  const std::vector<std::string> defines = {
-      "ATMOSPHERE_BANDS " + std::to_string(variant.bands),
-      std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false"),
-      std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") +
-          (variant.aerial_perspective ? "true" : "false"),
-      std::string("ATMOSPHERE_AERIAL_VOLUME ") + (variant.aerial_volume ? "true" : "false"),
-      std::string("ATMOSPHERE_SKY_VIEW_TABLE ") + (variant.sky_view_table ? "true" : "false"),
-      "ATMOSPHERE_CAMERA_MODEL " + std::to_string(variant.camera_model),
-      "ATMOSPHERE_OUTPUT_MODE " + std::to_string(variant.output_mode)};
+  const std::vector<std::string> defines = variant.defines();
   Result<ShaderSource> vertex = embedded_shader("fullscreen.vert.glsl", defines);
   if (!vertex) return Error{vertex.message()};
   Result<ShaderSource> fragment = embedded_shader(fragment_name, defines);

@@ -24,27 +24,31 @@ struct PassBindings {
 };
 
 // What a pass's program is compiled for (the shared source's compile-time
-// ATMOSPHERE_BANDS, ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_AERIAL_PERSPECTIVE,
-// ATMOSPHERE_AERIAL_VOLUME, ATMOSPHERE_SKY_VIEW_TABLE, ATMOSPHERE_CAMERA_MODEL
-// and ATMOSPHERE_OUTPUT_MODE): the number of bands of wavelengths, whether the
-// fog medium is on, whether the composite has aerial perspective and whether it
+// ATMOSPHERE_BANDS, ATMOSPHERE_RAYLEIGH, ATMOSPHERE_MIE, ATMOSPHERE_OZONE,
+// ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_AERIAL_PERSPECTIVE, ATMOSPHERE_AERIAL_VOLUME,
+// ATMOSPHERE_SKY_VIEW_TABLE, ATMOSPHERE_CAMERA_MODEL and ATMOSPHERE_OUTPUT_MODE):
+// the number of bands of wavelengths, which media are present, whether the fog
+// medium is on, whether the composite has aerial perspective and whether it
 // looks it up in the aerial-perspective volume (else marches), whether the sky
 // pass looks the sky up in the sky-view table, the camera model and the output.
 struct PassVariant {
   int bands = 1;
+  bool rayleigh = true;
+  bool mie = true;
+  bool ozone = true;
   bool fog_medium = false;
   bool aerial_perspective = true;
   bool aerial_volume = false;
   bool sky_view_table = false;
   int camera_model = 0;  // a kCamera* code (ATMOSPHERE_CAMERA_MODEL, camera.glsl)
   int output_mode = 0;   // a kOutput* code (ATMOSPHERE_OUTPUT_MODE, colour.glsl)
-  bool operator==(const PassVariant& o) const {
-    return bands == o.bands && fog_medium == o.fog_medium &&
-           aerial_perspective == o.aerial_perspective && aerial_volume == o.aerial_volume &&
-           sky_view_table == o.sky_view_table && camera_model == o.camera_model &&
-           output_mode == o.output_mode;
-  }
+  bool operator==(const PassVariant& o) const { return describe() == o.describe(); }
   bool operator!=(const PassVariant& o) const { return !(*this == o); }
+  // The defines, one "NAME value" each, in a fixed order.
+  std::vector<std::string> defines() const;
+  // A one-line description for RenderReport ("bands 6, media rayleigh+mie+ozone,
+  // fog medium, ...").
+  std::string describe() const;
 };
 
 // Builds the program of `fragment_name` (an embedded shader) for `variant`;

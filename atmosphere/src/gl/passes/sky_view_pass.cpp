@@ -25,18 +25,22 @@ Result<SkyViewTable> SkyViewTable::create(const GlApi& gl, const PassBindings& b
   GlStateDeclaration declared;
   declared.texture_units = {bindings.texture_unit + 1};
   declared.framebuffers = true;
+  // The storage is allocated without data, but a caller's pixel unpack buffer
+  // would be read from: it is unbound (and restored) for the allocation.
+  declared.unpack = true;
   GlStateScope scope(gl, declared);
+  set_default_unpack_state(gl);
   gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + bindings.texture_unit + 1));
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, table.texture_.get());
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 0);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
-  gl.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA32F, width, height, 1, 0, GL_RGBA, GL_FLOAT,
-                nullptr);
+  gl.BindTexture(GL_TEXTURE_2D, table.texture_.get());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, table.framebuffer_.get());
-  gl.FramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, table.texture_.get(), 0, 0);
+  gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                          table.texture_.get(), 0);
   const GLenum status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    return Error{"atmosphere renderer: the sky-view table's framebuffer is incomplete (status 0x" +
+    return Error{"atmosphere renderer: the sky-view table's framebuffer is incomplete (status " +
                  std::to_string(status) + ")"};
   }
   if (Status s = check_gl_errors(gl, "creating the sky-view table"); !s) return Error{s.message()};
@@ -55,7 +59,7 @@ void SkyViewTable::build(const GpuAtmosphere& atmosphere, GLuint vertex_array) c
 void SkyViewTable::bind(int unit) const {
   const GlApi& gl = *gl_;
   gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, texture_.get());
+  gl.BindTexture(GL_TEXTURE_2D, texture_.get());
   gl.BindSampler(static_cast<GLuint>(unit), sampler_.get());
 }
 

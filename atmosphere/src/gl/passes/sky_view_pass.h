@@ -1,6 +1,6 @@
 // The sky-view table (shaders/shared/sky_view.glsl), built on the GPU by a
-// full-screen pass (shaders/passes/sky_view_table.frag.glsl) into a one-layer
-// GL_TEXTURE_2D_ARRAY of RGBA32F, width x height texels: the sky's radiance for
+// full-screen pass (shaders/passes/sky_view_table.frag.glsl) into a
+// GL_TEXTURE_2D of RGBA32F, width x height texels: the sky's radiance for
 // one camera altitude and sun elevation.
 #pragma once
 
