@@ -168,8 +168,11 @@ class GpuShaderFunctions : public ::testing::Test {
     // One band, the RGB mode's (ATMOSPHERE_BANDS is the passes' compile-time band
     // count), and the fog medium tested at run time, for all the atmospheres.
     const std::vector<std::string> defines = {
-        "ATMOSPHERE_BANDS 1", "ATMOSPHERE_RAYLEIGH true", "ATMOSPHERE_MIE true",
-        "ATMOSPHERE_OZONE true", "ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)",
+        "ATMOSPHERE_BANDS 1",
+        "ATMOSPHERE_RAYLEIGH true",
+        "ATMOSPHERE_MIE true",
+        "ATMOSPHERE_OZONE true",
+        "ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)",
         "ATMOSPHERE_AERIAL_PERSPECTIVE (u_view.aerial_perspective != 0)",
         "ATMOSPHERE_CAMERA_MODEL (u_view.camera_model)",
         "ATMOSPHERE_OUTPUT_MODE (u_view.output_mode)"};

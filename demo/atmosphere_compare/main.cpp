@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -81,8 +82,10 @@ int main(int argc, char** argv) {
   app.add_option("--sky-view-size", sky_view_size, "Sky-view table WxH (default: the library's)");
   app.add_option("--sky-view-samples", sky_view_samples, "Sky-view table march intervals")
       ->capture_default_str();
-  app.add_option("--error-images", error_images,
-                 "Directory for a PNG of each view's relative luminance error (white = 10%)");
+  app.add_option(
+      "--error-images", error_images,
+      "Directory for a PNG of each view's relative luminance error (white = 10%; yellow: "
+      "the GPU too bright, red: too dark) and PFMs of the GPU and reference images");
   CLI11_PARSE(app, argc, argv);
   QualitySettings quality;
   quality.sky = sky == "march" ? SkyMethod::kMarch : SkyMethod::kSkyViewTable;
@@ -226,6 +229,10 @@ int main(int argc, char** argv) {
                           model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude,
                           elevation, variants[m].name.c_str());
             (void)write_png(name, errors);
+            // The two images themselves, linear, for a closer look.
+            std::string stem(name, std::strlen(name) - 4);
+            (void)write_pfm(stem + "_gpu.pfm", *gpu);
+            (void)write_pfm(stem + "_reference.pfm", ref);
           }
           std::printf("%-9s %9.0f %6.1f %-11s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
                       model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,

@@ -13,7 +13,8 @@ namespace atmosphere {
 enum class SkyMethod {
   // A lookup per pixel in the sky-view table (the sky seen from the camera's
   // altitude for the sun's elevation), rebuilt only when either changes; the
-  // fast path. Cameras above the atmosphere fall back to the march.
+  // fast path (off by default until it meets the targets at twilight). Cameras
+  // above the atmosphere fall back to the march.
   kSkyViewTable,
   // A march per pixel (the path the table is built with; for comparison).
   kMarch,
@@ -29,7 +30,7 @@ enum class AerialMethod {
 };
 
 struct QualitySettings {
-  SkyMethod sky = SkyMethod::kSkyViewTable;
+  SkyMethod sky = SkyMethod::kMarch;
   // The sky-view table: texels of azimuth from the sun, [2, 4096]; texels of
   // zenith angle, even, [2, 4096] (half above the horizon, half below); march
   // intervals per texel, [1, 1024].
