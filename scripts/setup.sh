@@ -17,6 +17,7 @@ packages=(
   libglm-dev libstb-dev libosmesa6-dev libgl-dev libglfw3-dev
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
 )
 # Callers may need more (tests/run.sh: clang-format, for the formatting check).
 read -r -a extra <<<"${ATMOSPHERE_EXTRA_PACKAGES:-}"

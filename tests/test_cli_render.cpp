@@ -19,6 +19,7 @@
 #include "atmosphere/camera.h"
 #include "atmosphere/image_compare.h"
 #include "atmosphere/image_io.h"
+#include "atmosphere/quality_presets.h"
 #include "atmosphere/units.h"
 #include "demo_scene.h"
 #include "support/run_command.h"
@@ -273,6 +274,50 @@ TEST_F(CliRender, SceneUsageErrorsExitWith2AndWriteNothing) {
     EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
   }
   EXPECT_EQ(entries(), std::vector<std::string>{"typo-fog.json"});
+}
+
+TEST_F(CliRender, QualityUsageErrorsExitWith2AndWriteNothing) {
+  const std::string o = " -o " + shell_quote(out("sky.png"));
+  const std::vector<BadInput> cases = {
+      {"--quality ultra" + o, "unknown quality preset 'ultra'; valid: fast, default, high"},
+      {"--quality 'view=0'" + o, "view=an integer in [1, 1024]"},
+      {"--quality 'sky=table96x63/16'" + o, "sky_view_height = 63 is odd"},
+      {"--quality fast --error-budget mean=1%" + o, "mutually exclusive"},
+      {"--quality fast --colour rgb" + o, "--colour cannot be combined"},
+      {"--quality fast --wavelengths 8" + o, "--wavelengths cannot be combined"},
+      {"--error-budget p99_de=2 --gpu-view-samples 8" + o, "--gpu-view-samples cannot be combined"},
+      {"--quality fast --backend reference" + o, "the reference backend has none"},
+      {"--error-budget ''" + o, "--error-budget: error budget: empty"},
+      {"--error-budget avg=1%" + o, "unknown key 'avg'"},
+      {"--error-budget mean=-1" + o, "must be a finite number > 0"},
+      {"--error-budget p99_de=2%" + o, "not a percentage"},
+      {"--error-budget mean=1e-12" + o, "no measured configuration meets the error budget"},
+  };
+  for (const BadInput& c : cases) {
+    const CommandResult r = render(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
+  }
+  EXPECT_TRUE(entries().empty());
+}
+
+// --quality and --error-budget reach the GPU renderer: the preset's colour mode
+// shows in the summary, a configuration's text works as a preset does, and the
+// budget names the configuration it chose.
+TEST_F(CliRender, QualityPresetAndErrorBudgetRender) {
+  const std::string view = " --camera equirect --size 32x16 --sun-elevation 20";
+  std::string summary;
+  const atmosphere::Image fast = render_pfm("--quality fast" + view, "fast", &summary);
+  EXPECT_NE(summary.find("(rgb, 3 wavelengths"), std::string::npos) << summary;
+  EXPECT_NE(summary.find(", quality fast,"), std::string::npos) << summary;
+  const atmosphere::Image text = render_pfm(
+      "--quality " +
+          shell_quote(atmosphere::to_string(atmosphere::quality_preset("fast").value())) + view,
+      "text");
+  EXPECT_EQ(fast.pixels, text.pixels);
+  render_pfm("--error-budget p99_de=1000" + view, "budget", &summary);
+  EXPECT_NE(summary.find("quality for p99_de=1000: "), std::string::npos) << summary;
 }
 
 // The test scene on a fisheye (a camera without a projection matrix): the GPU's

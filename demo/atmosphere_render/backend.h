@@ -24,6 +24,7 @@
 #include "atmosphere/image.h"
 #include "atmosphere/image_io.h"
 #include "atmosphere/params.h"
+#include "atmosphere/quality_presets.h"
 #include "atmosphere/result.h"
 #include "demo_scene.h"
 
@@ -54,6 +55,11 @@ struct RenderOptions {
   // Number of wavelengths (uniform over 360-830 nm) for a spectral backend;
   // nothing: the backend's default.
   std::optional<int> wavelengths;
+  // A whole quality level (render --quality, --error-budget: its tables, view
+  // samples and colour) for a backend with quality knobs; nothing: the backend's
+  // defaults and its own flags. A backend without such knobs refuses it in
+  // check_options().
+  std::optional<atmosphere::RenderQuality> quality;
   // Exposure (cd^-1 m^2) for a backend that also produces tone-mapped 8-bit output.
   double exposure = atmosphere::kDefaultExposure;
   // Called now and then with the fraction done, in [0, 1], from the calling

@@ -7,12 +7,8 @@
 // A scene is drawn as an engine draws one, through the library's public API
 // only: the tool's own GL objects (engine_gl.h) in the context, then the
 // renderer's sky and composite passes over them.
-//  - --scene demo: the geometry into a framebuffer with an RGBA32F colour and a
-//    depth texture (reversed Z with an infinite far plane and a 32-bit float
-//    depth where the context has glClipControl, else OpenGL's standard depth),
-//    the sky where the depth is at the far plane (draw(SceneView)), then the
-//    aerial perspective and fog over the geometry (composite(SceneView) into a
-//    second framebuffer holding only the colour, reading the depth texture).
+//  - --scene demo: one frame of demo_frame.h (the geometry into colour + depth,
+//    the sky at the far plane with draw(SceneView), then composite(SceneView)).
 //  - --scene-distance: an R32F distance texture cleared to the distance; the sky
 //    pass (for the alpha: where the camera has a ray), the colour set to the
 //    scene's, then composite(SkyView) from the distance texture: every pixel with
@@ -29,6 +25,7 @@
 #include "atmosphere/spectrum.h"
 #include "backend.h"
 #include "cli_common.h"
+#include "demo_frame.h"
 #include "engine_gl.h"
 #include "scene_camera.h"
 
@@ -111,69 +108,16 @@ Result<Image> render_distance_scene(const Frame& f, const RenderScene& scene) {
   return read_colour(f.gl, framebuffer, f.view.camera.width, f.view.camera.height);
 }
 
-// glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) for the frame, restored after.
-class ZeroToOneClipScope {
- public:
-  explicit ZeroToOneClipScope(const EngineGl& gl) : gl_(gl) {
-    gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+Result<Image> render_demo_scene(const Frame& f, const DemoScene& scene, bool* reversed_z) {
+  Result<DemoFrame> frame =
+      DemoFrame::create(f.gl, scene, f.view.camera.width, f.view.camera.height);
+  if (!frame) return Error{frame.message()};
+  *reversed_z = frame->reversed_z();
+  if (Result<DemoFrameReport> drawn = frame->draw(f.renderer, f.view, f.draw, f.composite);
+      !drawn) {
+    return Error{drawn.message()};
   }
-  ~ZeroToOneClipScope() { gl_.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE); }
-  ZeroToOneClipScope(const ZeroToOneClipScope&) = delete;
-  ZeroToOneClipScope& operator=(const ZeroToOneClipScope&) = delete;
-
- private:
-  const EngineGl& gl_;
-};
-
-// Reversed Z where the context can map NDC z in [0, 1] to the depth range.
-bool uses_reversed_z(const EngineGl& gl) { return gl.ClipControl != nullptr; }
-
-Result<Image> render_demo_scene(const Frame& f, const DemoScene& scene) {
-  const EngineGl& gl = f.gl;
-  const bool reversed_z = uses_reversed_z(gl);
-  const atmosphere::SceneView scene_view =
-      perspective_scene_view(f.view, reversed_z ? atmosphere::DepthConvention::kReversedZ
-                                                : atmosphere::DepthConvention::kStandard);
-  const int width = f.view.camera.width;
-  const int height = f.view.camera.height;
-
-  Result<ColourTarget> target = make_colour_target(f);
-  if (!target) return Error{target.message()};
-  Result<GlObject> depth =
-      make_texture(gl, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, width, height);
-  if (!depth) return Error{depth.message()};
-  // The geometry and the sky go into colour + depth; the composite reads the
-  // depth texture, so it writes through a framebuffer without it.
-  Result<GlObject> scene_framebuffer = make_framebuffer(gl, target->texture.get(), depth->get());
-  if (!scene_framebuffer) return Error{scene_framebuffer.message()};
-  Result<GeometryPass> geometry = GeometryPass::create(gl, scene);
-  if (!geometry) return Error{geometry.message()};
-
-  std::optional<ZeroToOneClipScope> clip;
-  if (reversed_z) clip.emplace(gl);
-  const GLuint framebuffer = scene_framebuffer->get();
-  const float far_depth = reversed_z ? 0.0f : 1.0f;
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  gl.Viewport(0, 0, width, height);
-  const glm::vec4 black(0.0f);
-  gl.ClearBufferfv(GL_COLOR, 0, &black[0]);
-  gl.DepthMask(GL_TRUE);
-  gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(reversed_z ? GL_GREATER : GL_LESS);
-  geometry->draw(scene_view.projection * scene_view.view);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-
-  if (Status s = f.renderer.draw(scene_view, {framebuffer, f.viewport()}, f.draw); !s) {
-    return Error{s.message()};
-  }
-  const atmosphere::CompositeTarget composite{target->framebuffer.get(), f.viewport(), depth->get(),
-                                              atmosphere::SceneDepth::kDepthTexture};
-  if (Status s = f.renderer.composite(scene_view, composite, f.composite); !s) {
-    return Error{s.message()};
-  }
-  return read_colour(gl, target->framebuffer.get(), width, height);
+  return frame->read();
 }
 
 class GpuBackend final : public Backend {
@@ -219,18 +163,25 @@ class GpuBackend final : public Backend {
     Result<SkyRenderer> renderer = SkyRenderer::create(loader);
     if (!renderer) return Error{renderer.message()};
     if (Status s = renderer.value().set_atmosphere(params); !s) return Error{s.message()};
-    const ColourSettings colour = colour_ == "rgb"
-                                      ? ColourSettings::rgb()
-                                      : ColourSettings::spectral(options.wavelengths.value_or(
-                                            ColourSettings::kDefaultSpectralWavelengths));
-    if (Status s = renderer.value().set_colour(colour); !s) return Error{s.message()};
+    // A quality level (--quality, --error-budget) sets the tables, the view
+    // samples and the colour; else the flags do.
+    RenderQuality quality;
+    if (options.quality) {
+      quality = *options.quality;
+    } else {
+      quality.view_samples = view_samples_;
+      quality.colour = colour_ == "rgb" ? ColourSettings::rgb()
+                                        : ColourSettings::spectral(options.wavelengths.value_or(
+                                              ColourSettings::kDefaultSpectralWavelengths));
+    }
+    if (Status s = quality.apply(renderer.value()); !s) return Error{s.message()};
     const ShadowMode shadow =
         shadow_march_ ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
     Frame frame{gl.value(), renderer.value(), view, {}, {}};
     frame.draw.exposure = options.exposure;
-    frame.draw.view_samples = view_samples_;
+    quality.apply(frame.draw);
     frame.draw.shadow = shadow;
-    frame.composite.view_samples = view_samples_;
+    quality.apply(frame.composite);
     frame.composite.shadow = shadow;
     if (options.progress) options.progress(0.0);
 
@@ -244,10 +195,12 @@ class GpuBackend final : public Backend {
       case RenderScene::Kind::kDistance:
         image = render_distance_scene(frame, options.scene);
         break;
-      case RenderScene::Kind::kDemo:
-        image = render_demo_scene(frame, *options.scene.demo);
-        depth_note = uses_reversed_z(gl.value()) ? ", reversed-Z float depth" : ", standard depth";
+      case RenderScene::Kind::kDemo: {
+        bool reversed_z = false;
+        image = render_demo_scene(frame, *options.scene.demo, &reversed_z);
+        depth_note = reversed_z ? ", reversed-Z float depth" : ", standard depth";
         break;
+      }
     }
     if (!image) return Error{image.message()};
     out.image = std::move(image).value();
@@ -256,8 +209,9 @@ class GpuBackend final : public Backend {
     if (options.progress) options.progress(1.0);
     char summary[200];
     std::snprintf(summary, sizeof summary, "%s, %d wavelengths, table %dx%dx%d built in %.0f ms%s",
-                  colour_ == "rgb" ? "rgb" : "spectral", report.wavelengths, report.table_mu_size,
-                  report.table_r_size, report.bands, report.table_build_ms, depth_note.c_str());
+                  quality.colour.mode == ColourMode::kRgb ? "rgb" : "spectral", report.wavelengths,
+                  report.table_mu_size, report.table_r_size, report.bands, report.table_build_ms,
+                  depth_note.c_str());
     out.summary = summary;
     return out;
   }

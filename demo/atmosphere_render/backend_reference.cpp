@@ -27,14 +27,7 @@ atmosphere::Scene scene_callback(const RenderScene& scene, double bottom_radius_
       return [point = atmosphere::ScenePoint{scene.distance_m, scene.colour}](
                  const glm::dvec3&, const glm::dvec3&) { return std::optional(point); };
     case RenderScene::Kind::kDemo:
-      return [demo = scene.demo, bottom_radius_m](
-                 const glm::dvec3& position_m,
-                 const glm::dvec3& direction) -> std::optional<atmosphere::ScenePoint> {
-        const glm::dvec3 origin = position_m - glm::dvec3(0.0, 0.0, bottom_radius_m);
-        const std::optional<SceneHit> hit = intersect(*demo, origin, direction);
-        if (!hit) return std::nullopt;
-        return atmosphere::ScenePoint{hit->distance_m, hit->colour};
-      };
+      return reference_scene(scene.demo, bottom_radius_m);
   }
   return {};
 }
@@ -59,7 +52,12 @@ class ReferenceBackend final : public Backend {
         ->capture_default_str();
   }
 
-  atmosphere::Status check_options(const RenderOptions& /*options*/) const override {
+  atmosphere::Status check_options(const RenderOptions& options) const override {
+    if (options.quality) {
+      return atmosphere::Error{
+          "--quality and --error-budget set the GPU renderer's tables, samples and colour; the "
+          "reference backend has none (use --wavelengths, --view-samples, --shadow-samples)"};
+    }
     atmosphere::Status s = check_int_range("--view-samples", view_samples_, 1, 1 << 20);
     if (s) s = check_int_range("--shadow-samples", shadow_samples_, 1, 1 << 20);
     if (s) s = check_int_range("--threads", threads_, 0, 4096);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <utility>
 
 #include "atmosphere/units.h"
 
@@ -240,6 +241,17 @@ std::optional<SceneHit> intersect(const DemoScene& scene, const dvec3& origin,
     }
   }
   return best;
+}
+
+atmosphere::Scene reference_scene(std::shared_ptr<const DemoScene> scene, double bottom_radius_m) {
+  return [scene = std::move(scene), bottom_radius_m](
+             const dvec3& position_m,
+             const dvec3& direction) -> std::optional<atmosphere::ScenePoint> {
+    const dvec3 origin = position_m - dvec3(0.0, 0.0, bottom_radius_m);
+    const std::optional<SceneHit> hit = intersect(*scene, origin, direction);
+    if (!hit) return std::nullopt;
+    return atmosphere::ScenePoint{hit->distance_m, hit->colour};
+  };
 }
 
 }  // namespace atmosphere_render

@@ -13,9 +13,12 @@
 
 #include <array>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "atmosphere/reference.h"
 
 namespace atmosphere_render {
 
@@ -60,5 +63,10 @@ struct SceneHit {
 };
 std::optional<SceneHit> intersect(const DemoScene& scene, const glm::dvec3& origin,
                                   const glm::dvec3& direction);
+
+// The scene as the reference integrator's Scene callback (reference.h), which
+// gets the camera's planet-centred position, (0, 0, bottom radius + altitude):
+// the world's ground is at z = 0 below it.
+atmosphere::Scene reference_scene(std::shared_ptr<const DemoScene> scene, double bottom_radius_m);
 
 }  // namespace atmosphere_render

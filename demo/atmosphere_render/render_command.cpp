@@ -20,6 +20,7 @@
 #include "atmosphere/camera.h"
 #include "atmosphere/image_io.h"
 #include "atmosphere/params.h"
+#include "atmosphere/quality_presets.h"
 #include "atmosphere/units.h"
 #include "backend.h"
 #include "cli_common.h"
@@ -51,6 +52,8 @@ struct RenderArgs {
   double scene_distance_m = 0.0;
   std::string scene_colour;  // "R,G,B", linear sRGB in cd m^-2 (default black)
   std::string fog_file;
+  std::string quality;       // --quality: a preset's name or a configuration's text
+  std::string error_budget;  // --error-budget
 
   struct Entry {
     BackendInfo info;
@@ -244,6 +247,51 @@ int run_render(CLI::App& app, RenderArgs& args) {
     options.wavelengths = args.wavelengths;
   }
 
+  // The quality level: a preset or a configuration (--quality), or the cheapest
+  // measured one within an error budget (--error-budget).
+  std::string quality_note;
+  if (app.count("--quality") > 0 || app.count("--error-budget") > 0) {
+    if (app.count("--quality") > 0 && app.count("--error-budget") > 0) {
+      return usage(
+          "--quality and --error-budget are mutually exclusive: each chooses the whole "
+          "quality level; valid: --quality " +
+          join(atmosphere::quality_preset_names()) + ", or --error-budget mean=1%,p99_de=2");
+    }
+    const char* flag = app.count("--quality") > 0 ? "--quality" : "--error-budget";
+    for (const char* knob : {"--colour", "--wavelengths", "--gpu-view-samples"}) {
+      if (app.count(knob) > 0) {
+        return usage(std::string(flag) +
+                     " sets the colour, the wavelengths and the view samples; " + knob +
+                     " cannot be combined with it (drop one of them)");
+      }
+    }
+    if (app.count("--quality") > 0) {
+      // A preset's name, or a configuration as `bench` names it (key=value ...).
+      auto quality = args.quality.find('=') == std::string::npos
+                         ? atmosphere::quality_preset(args.quality)
+                         : atmosphere::parse_render_quality(args.quality);
+      if (!quality) {
+        return usage("--quality: " + quality.message() +
+                     " (or a configuration as `bench` "
+                     "names it, e.g. \"" +
+                     atmosphere::to_string(atmosphere::RenderQuality{}) + "\")");
+      }
+      options.quality = *quality;
+      quality_note = "quality " + (args.quality.find('=') == std::string::npos
+                                       ? args.quality
+                                       : atmosphere::to_string(*quality));
+    } else {
+      auto budget = atmosphere::parse_error_budget(args.error_budget);
+      if (!budget) return usage("--error-budget: " + budget.message());
+      auto choice = atmosphere::pick_quality(*budget);
+      if (!choice) return usage("--error-budget: " + choice.message());
+      options.quality = choice->quality;
+      quality_note = "quality for " + atmosphere::to_string(*budget) + ": " +
+                     (choice->measured.preset ? *choice->measured.preset + " = " : "") +
+                     choice->measured.config;
+    }
+  }
+
   // The backend.
   Backend* backend = nullptr;
   std::vector<std::string> backend_names;
@@ -344,6 +392,7 @@ int run_render(CLI::App& app, RenderArgs& args) {
   if (params->fog) std::cout << ", fog " << fog_mode_name(params->fog->mode);
   std::cout << ", backend " << args.backend;
   if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
+  if (!quality_note.empty()) std::cout << ", " << quality_note;
   std::cout << ", " << timing << "\n";
   return kExitOk;
 }
@@ -416,6 +465,19 @@ Command add_render_command(CLI::App& parent) {
                   "Fog file: one fog object (the \"fog\" section of a parameter file, e.g. "
                   "presets/fog/exp.json) that replaces the atmosphere's fog")
       ->group(scene_group);
+  const std::string quality_group = "Quality (GPU backend)";
+  app->add_option("--quality", args->quality,
+                  "Quality preset: " + join(atmosphere::quality_preset_names()) +
+                      " (the tables, view samples and colour, from the measured table of "
+                      "`atmosphere-render bench`), or a configuration as bench names it, "
+                      "e.g. \"colour=rgb view=16 sky=table96x64/16 transmittance=256x128/250 "
+                      "aerial=volume16x16x16/8\"")
+      ->group(quality_group);
+  app->add_option("--error-budget", args->error_budget,
+                  "The cheapest measured quality within an error budget, key=value[,...]: "
+                  "mean, p99 (relative luminance error, a fraction or N%), mean_de, p99_de "
+                  "(CIEDE2000); e.g. mean=1%,p99_de=2")
+      ->group(quality_group);
   for (RenderArgs::Entry& entry : args->backends) entry.backend->add_options(*app);
 
   return Command{app, [app, args] { return run_render(*app, *args); }};

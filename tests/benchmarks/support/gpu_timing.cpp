@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "gl/core/gl_program.h"
+#include "atmosphere/frame_timing.h"
 
 namespace atmosphere::bench {
 
@@ -47,33 +47,14 @@ void time_frames(benchmark::State& state, const std::string& name,
 
 void BM_EmptyPass(benchmark::State& state) {
   Gpu& g = gpu();
-  const gl::ShaderSource vertex{"empty.vert.glsl",
-                                "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID "
-                                "<< 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - "
-                                "1.0, 0.0, 1.0); }\n",
-                                {},
-                                {}};
-  const gl::ShaderSource fragment{
-      "empty.frag.glsl",
-      "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(0.25, 0.5, 1.0, 1.0); }\n",
-      {},
-      {}};
-  Result<GLuint> program = gl::build_program(g.gl, "empty", vertex, fragment);
-  if (!program) {
-    state.SkipWithError(program.message().c_str());
+  Result<EmptyPass> pass = EmptyPass::create(g.context.loader());
+  if (!pass) {
+    state.SkipWithError(pass.message().c_str());
     return;
   }
-  GLuint vao = 0;
-  g.gl.GenVertexArrays(1, &vao);
-  g.gl.BindVertexArray(vao);
-  g.gl.UseProgram(*program);
-  g.gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.target.framebuffer());
-  g.gl.Viewport(0, 0, kWidth, kHeight);
-  time_frames(state, "empty", [&] { g.gl.DrawArrays(GL_TRIANGLES, 0, 3); });
+  time_frames(state, "empty", [&] { pass->draw(g.target.framebuffer(), kWidth, kHeight); });
   g.gl.UseProgram(0);
   g.gl.BindVertexArray(0);
-  g.gl.DeleteVertexArrays(1, &vao);
-  g.gl.DeleteProgram(*program);
 }
 
 bool run_benchmarks(int argc, char** argv) {

@@ -1,8 +1,9 @@
 // What the GPU benchmarks share: one OSMesa context with a 1280x720 RGBA32F
-// target, the empty full-screen pass every cost is a ratio to (a constant
-// colour through the same full-screen triangle into the same target), and the
-// table of measured seconds per frame that main() prints as ratios. The ratio
-// is the number to compare: the milliseconds move with the machine's load.
+// target, the empty full-screen pass every cost is a ratio to (the library's
+// EmptyPass, atmosphere/frame_timing.h, as `atmosphere-render bench` times it,
+// into the same target), and the table of measured seconds per frame that
+// main() prints as ratios. The ratio is the number to compare: the
+// milliseconds move with the machine's load.
 #pragma once
 
 #include <benchmark/benchmark.h>
