@@ -13,8 +13,9 @@ namespace atmosphere {
 enum class SkyMethod {
   // A lookup per pixel in the sky-view table (the sky seen from the camera's
   // altitude for the sun's elevation), rebuilt only when either changes; the
-  // fast path (off by default until it meets the targets at twilight). Cameras
-  // above the atmosphere fall back to the march.
+  // fast path. The sky pass marches instead where the table misses the error
+  // targets: with the sun below the camera's horizon (the planet's shadow) and
+  // with the camera in the top third of the atmosphere or above it (the limb).
   kSkyViewTable,
   // A march per pixel (the path the table is built with; for comparison).
   kMarch,
@@ -23,14 +24,16 @@ enum class SkyMethod {
 enum class AerialMethod {
   // Trilinear lookups in the aerial-perspective volume (the atmosphere and fog
   // medium between the camera and a set of distances along a coarse grid of
-  // view rays), rebuilt when the view or the sun changes; the fast path.
+  // view rays), rebuilt when the view or the sun changes; the fast path. With a
+  // fog medium the composite marches instead (the volume cannot resolve a thin
+  // fog layer along grazing rays).
   kVolume,
   // A march per scene pixel (the path the volume is built with).
   kMarch,
 };
 
 struct QualitySettings {
-  SkyMethod sky = SkyMethod::kMarch;
+  SkyMethod sky = SkyMethod::kSkyViewTable;
   // The sky-view table: texels of azimuth from the sun, [2, 4096]; texels of
   // zenith angle, even, [2, 4096] (half above the horizon, half below); march
   // intervals per texel, [1, 1024].
@@ -48,7 +51,7 @@ struct QualitySettings {
   // slice, [1, 1024]; the last slice's distance (m), > 0, or 0 for the
   // longest line of sight in the atmosphere from the camera (scene points
   // beyond the last slice take its values).
-  AerialMethod aerial = AerialMethod::kMarch;
+  AerialMethod aerial = AerialMethod::kVolume;
   int aerial_volume_width = 32;
   int aerial_volume_height = 32;
   int aerial_volume_depth = 32;

@@ -79,6 +79,19 @@ std::string RenderReport::summary() const {
 
 namespace {
 
+// Where the sky pass leaves the sky-view table for the march (uses_sky_view),
+// from atmosphere-compare's p99 errors of the default table (spectral, 24
+// wavelengths; the target is 3 %):
+//  - the camera's highest altitude, as a fraction of the atmosphere's thickness:
+//    the table's horizon rows grow too coarse for the limb as the camera climbs;
+//    in the earth preset's 60 km, p99 0.6 % at 20 km, 1.5 % at 40 km, 3.1 % at
+//    50 km, 4.8 % at 59 km (the march 0.17 %);
+//  - the sun's elevation above the camera's horizon (rad): p99 at this margin
+//    0.4 % from the ground, 1.4 % from 1 km, 2.0 % from 10 km, 1.1 % from 30 km;
+//    below the horizon 7-25 %.
+constexpr double kSkyViewMaxAltitudeFraction = 2.0 / 3.0;
+constexpr double kSkyViewSunMargin_rad = 0.5 * 3.14159265358979323846 / 180.0;
+
 Status check_colour(const ColourSettings& colour) {
   const auto& w = colour.wavelengths_nm;
   if (w.empty() || static_cast<int>(w.size()) > ColourSettings::kMaxWavelengths) {
@@ -311,12 +324,27 @@ struct SkyRenderer::Impl {
 
   // Whether the sky of view `v` is looked up in the sky-view table: the quality
   // asks for it, the sunlight comes from the transmittance table (the shadow
-  // march is a comparison mode of the march), and the camera is in the
-  // atmosphere (the table stands for a camera inside it).
+  // march is a comparison mode of the march), the camera is in the atmosphere
+  // and in the lower kSkyViewMaxAltitudeFraction of it, and the sun is above the
+  // camera's horizon by kSkyViewSunMargin_rad (below it the planet's shadow
+  // crosses the sky in features narrower than the table's rows). Both switches
+  // fall back to the march the table is built with, so the image changes only
+  // by the table's error there (README: Accuracy and cost).
   bool uses_sky_view(const shader::ViewParameters& v, const DrawOptions& draw_options) const {
-    return quality.sky == SkyMethod::kSkyViewTable &&
-           draw_options.shadow == ShadowMode::kTransmittanceTable &&
-           static_cast<double>(v.camera.w) <= params.top_radius_m - params.bottom_radius_m;
+    if (quality.sky != SkyMethod::kSkyViewTable ||
+        draw_options.shadow != ShadowMode::kTransmittanceTable) {
+      return false;
+    }
+    const double altitude = static_cast<double>(v.camera.w);
+    if (altitude > kSkyViewMaxAltitudeFraction * (params.top_radius_m - params.bottom_radius_m)) {
+      return false;
+    }
+    const glm::dvec3 zenith = glm::normalize(glm::dvec3(v.camera));
+    const double sun_elevation =
+        std::asin(glm::clamp(glm::dot(zenith, glm::dvec3(v.sun_direction)), -1.0, 1.0));
+    const double horizon_dip =
+        std::acos(std::min(1.0, params.bottom_radius_m / (params.bottom_radius_m + altitude)));
+    return sun_elevation >= kSkyViewSunMargin_rad - horizon_dip;
   }
 
   // Brings the sky-view table up to date for the view `v` (built if the camera's
@@ -405,11 +433,15 @@ struct SkyRenderer::Impl {
   }
 
   // Whether the composite of view `v` looks the aerial perspective up in the
-  // volume: the quality asks for it, the view has aerial perspective, and the
-  // sunlight comes from the transmittance table.
+  // volume: the quality asks for it, the view has aerial perspective, the
+  // sunlight comes from the transmittance table, and there is no fog medium. A
+  // fog layer a few scale heights thick crosses a grazing view ray within a few
+  // of the volume's texels and slices: over test_gpu_aerial_perspective's views,
+  // p99 errors up to 40 % in the height-fog preset (100 m scale height) seen
+  // from 1 km against 1.85 % without fog, so fog is marched per pixel.
   bool uses_aerial_volume(const shader::ViewParameters& v) const {
     return quality.aerial == AerialMethod::kVolume && v.aerial_perspective != 0 &&
-           v.shadow_march == 0;
+           v.shadow_march == 0 && !(params.fog && params.fog->mode == FogMode::kMedium);
   }
 
   // The volume's last slice distance (m) for view `v`: the quality's, or the
