@@ -397,6 +397,208 @@ TEST(GpuContext, DrawAndCompositeRestoreTheGlStateTheyTouch) {
   gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 0);
 }
 
+// The table builds (the transmittance table on either path, the RGB mode's
+// colour fit) restore what they change, as renderer.h lists it ("Atmosphere
+// tables"): every piece of state they could touch is set to a non-default
+// value, the tables are built (prepare(), then a rebuild after an atmosphere
+// change) and each is read back unchanged, on both paths and in both colour
+// modes.
+TEST(GpuContext, TableBuildsRestoreTheGlStateTheyTouch) {
+  HeadlessContext& context = shared_context();
+  Result<gl::GlApi> loaded = gl::GlApi::load(context.loader());
+  ASSERT_TRUE(loaded.ok());
+  const gl::GlApi& gl = *loaded;
+  ASSERT_TRUE(gl.compute_shaders);
+  Result<OffscreenTarget> callers = OffscreenTarget::create(context.loader(), 8, 8);
+  ASSERT_TRUE(callers.ok());
+  const gl::ShaderSource vertex{
+      "v.glsl", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n", {}, {}};
+  const gl::ShaderSource fragment{
+      "f.glsl", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", {}, {}};
+  Result<GLuint> program = gl::build_program(gl, "caller", vertex, fragment);
+  ASSERT_TRUE(program.ok()) << program.message();
+  GLuint vao = 0, buffer = 0, unpack = 0, pack = 0, image = 0, ubo[2] = {};
+  GLuint textures[3] = {}, samplers[2] = {};
+  gl.GenVertexArrays(1, &vao);
+  gl.GenBuffers(1, &buffer);
+  gl.GenBuffers(1, &unpack);
+  gl.GenBuffers(1, &pack);
+  gl.GenBuffers(2, ubo);
+  gl.GenTextures(1, &image);
+  gl.GenTextures(3, textures);
+  gl.GenSamplers(2, samplers);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, image);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 4, 4, 0, GL_RED, GL_FLOAT, nullptr);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  for (GLuint b : ubo) {
+    gl.BindBuffer(GL_UNIFORM_BUFFER, b);
+    gl.BufferData(GL_UNIFORM_BUFFER, 1024, nullptr, GL_STATIC_DRAW);
+  }
+  GLint alignment = 256;
+  gl.GetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+  // The renderer's units T = 2, T + 1 = 3 and bindings B = 1, B + 1 = 2.
+  RendererOptions options;
+  options.texture_unit = 2;
+  options.uniform_buffer_binding = 1;
+  auto set_callers_state = [&] {
+    gl.UseProgram(*program);
+    gl.BindVertexArray(vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+    gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, unpack);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, pack);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, callers->framebuffer());
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, callers->framebuffer());
+    gl.Viewport(1, 2, 3, 4);
+    for (int unit = 2; unit <= 3; ++unit) {
+      gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+      gl.BindTexture(GL_TEXTURE_2D_ARRAY, textures[unit - 2]);
+      gl.BindSampler(static_cast<GLuint>(unit), samplers[unit - 2]);
+    }
+    gl.ActiveTexture(GL_TEXTURE5);
+    gl.BindTexture(GL_TEXTURE_2D, textures[2]);
+    gl.BindImageTexture(0, image, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+    gl.BindBufferRange(GL_UNIFORM_BUFFER, 1, ubo[0], alignment, 256);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, 2, ubo[1]);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, ubo[1]);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 7);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 2);
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, 5);
+    gl.ColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    for (GLenum e : {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST}) gl.Enable(e);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ZERO);
+    gl.DepthFunc(GL_GREATER);
+    gl.DepthMask(GL_FALSE);
+  };
+  auto get = [&](GLenum name) {
+    GLint v = 0;
+    gl.GetIntegerv(name, &v);
+    return v;
+  };
+  auto get_indexed = [&](GLenum name, GLuint index) {
+    GLint v = 0;
+    gl.GetIntegeri_v(name, index, &v);
+    return v;
+  };
+  auto expect_callers_state = [&](const std::string& what) {
+    EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR)) << what;
+    EXPECT_EQ(get(GL_CURRENT_PROGRAM), static_cast<GLint>(*program)) << what;
+    EXPECT_EQ(get(GL_VERTEX_ARRAY_BINDING), static_cast<GLint>(vao)) << what;
+    EXPECT_EQ(get(GL_ARRAY_BUFFER_BINDING), static_cast<GLint>(buffer)) << what;
+    EXPECT_EQ(get(GL_PIXEL_UNPACK_BUFFER_BINDING), static_cast<GLint>(unpack)) << what;
+    EXPECT_EQ(get(GL_PIXEL_PACK_BUFFER_BINDING), static_cast<GLint>(pack)) << what;
+    EXPECT_EQ(get(GL_DRAW_FRAMEBUFFER_BINDING), static_cast<GLint>(callers->framebuffer())) << what;
+    EXPECT_EQ(get(GL_READ_FRAMEBUFFER_BINDING), static_cast<GLint>(callers->framebuffer())) << what;
+    std::array<GLint, 4> viewport{};
+    gl.GetIntegerv(GL_VIEWPORT, viewport.data());
+    EXPECT_EQ(viewport, (std::array<GLint, 4>{1, 2, 3, 4})) << what;
+    EXPECT_EQ(get(GL_ACTIVE_TEXTURE), GL_TEXTURE5) << what;
+    EXPECT_EQ(get(GL_TEXTURE_BINDING_2D), static_cast<GLint>(textures[2])) << what;
+    for (int unit = 2; unit <= 3; ++unit) {
+      gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+      EXPECT_EQ(get(GL_TEXTURE_BINDING_2D_ARRAY), static_cast<GLint>(textures[unit - 2]))
+          << what << ", unit " << unit;
+      EXPECT_EQ(get(GL_SAMPLER_BINDING), static_cast<GLint>(samplers[unit - 2]))
+          << what << ", unit " << unit;
+    }
+    gl.ActiveTexture(GL_TEXTURE5);
+    EXPECT_EQ(get_indexed(GL_IMAGE_BINDING_NAME, 0), static_cast<GLint>(image)) << what;
+    EXPECT_EQ(get_indexed(GL_IMAGE_BINDING_LAYERED, 0), GL_FALSE) << what;
+    EXPECT_EQ(get_indexed(GL_IMAGE_BINDING_ACCESS, 0), GL_READ_ONLY) << what;
+    EXPECT_EQ(get_indexed(GL_IMAGE_BINDING_FORMAT, 0), GL_R32F) << what;
+    EXPECT_EQ(get(GL_UNIFORM_BUFFER_BINDING), static_cast<GLint>(ubo[1])) << what;
+    GLint64 start = 0, size = 0;
+    gl.GetInteger64i_v(GL_UNIFORM_BUFFER_START, 1, &start);
+    gl.GetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, 1, &size);
+    EXPECT_EQ(get_indexed(GL_UNIFORM_BUFFER_BINDING, 1), static_cast<GLint>(ubo[0])) << what;
+    EXPECT_EQ(start, alignment) << what;
+    EXPECT_EQ(size, 256) << what;
+    EXPECT_EQ(get_indexed(GL_UNIFORM_BUFFER_BINDING, 2), static_cast<GLint>(ubo[1])) << what;
+    EXPECT_EQ(get(GL_UNPACK_ALIGNMENT), 1) << what;
+    EXPECT_EQ(get(GL_UNPACK_ROW_LENGTH), 7) << what;
+    EXPECT_EQ(get(GL_PACK_ALIGNMENT), 2) << what;
+    EXPECT_EQ(get(GL_PACK_ROW_LENGTH), 5) << what;
+    std::array<GLboolean, 4> mask{};
+    gl.GetBooleanv(GL_COLOR_WRITEMASK, mask.data());
+    EXPECT_EQ(mask, (std::array<GLboolean, 4>{GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE})) << what;
+    std::array<GLint, 2> polygon_mode{};
+    gl.GetIntegerv(GL_POLYGON_MODE, polygon_mode.data());
+    EXPECT_EQ(polygon_mode[0], GL_LINE) << what;
+    for (GLenum e : {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST}) {
+      EXPECT_TRUE(gl.IsEnabled(e)) << what << ", capability 0x" << std::hex << e;
+    }
+    EXPECT_FALSE(gl.IsEnabled(GL_STENCIL_TEST)) << what;
+    EXPECT_EQ(get(GL_BLEND_SRC_RGB), GL_SRC_ALPHA) << what;
+    EXPECT_EQ(get(GL_BLEND_DST_ALPHA), GL_ZERO) << what;
+    EXPECT_EQ(get(GL_DEPTH_FUNC), GL_GREATER) << what;
+    GLboolean depth_mask = GL_TRUE;
+    gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+    EXPECT_EQ(depth_mask, GL_FALSE) << what;
+  };
+  for (TableBuild build : {TableBuild::kComputeShader, TableBuild::kFragmentShader}) {
+    for (const ColourSettings& colour : {ColourSettings::rgb(), ColourSettings::spectral()}) {
+      const std::string what =
+          std::string(build == TableBuild::kComputeShader ? "compute" : "fragment") + ", " +
+          (colour.mode == ColourMode::kRgb ? "rgb" : "spectral");
+      options.table_build = build;
+      Result<SkyRenderer> renderer = SkyRenderer::create(context.loader(), options);
+      ASSERT_TRUE(renderer.ok()) << renderer.message();
+      ASSERT_TRUE(renderer->set_colour(colour).ok());
+      set_callers_state();
+      ASSERT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+      ASSERT_TRUE(renderer->prepare().ok()) << what;
+      EXPECT_TRUE(renderer->last_report().table_built) << what;
+      EXPECT_EQ(renderer->last_report().table_compute_shader, build == TableBuild::kComputeShader)
+          << what;
+      EXPECT_EQ(renderer->last_report().colour_fit_built, colour.mode == ColourMode::kRgb) << what;
+      expect_callers_state(what + ", first build");
+      ASSERT_TRUE(renderer->set_atmosphere(earth_hazy_preset()).ok());
+      ASSERT_TRUE(renderer->prepare().ok()) << what;
+      EXPECT_TRUE(renderer->last_report().table_built) << what;
+      expect_callers_state(what + ", rebuild");
+    }
+  }
+  gl.UseProgram(0);
+  gl.BindVertexArray(0);
+  gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+  gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl.BindBuffer(GL_UNIFORM_BUFFER, 0);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, 1, 0);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, 2, 0);
+  for (int unit = 2; unit <= 3; ++unit) {
+    gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+    gl.BindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    gl.BindSampler(static_cast<GLuint>(unit), 0);
+  }
+  gl.ActiveTexture(GL_TEXTURE5);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8);
+  gl.DeleteProgram(*program);
+  gl.DeleteVertexArrays(1, &vao);
+  gl.DeleteBuffers(1, &buffer);
+  gl.DeleteBuffers(1, &unpack);
+  gl.DeleteBuffers(1, &pack);
+  gl.DeleteBuffers(2, ubo);
+  gl.DeleteTextures(1, &image);
+  gl.DeleteTextures(3, textures);
+  gl.DeleteSamplers(2, samplers);
+  gl.BlendFuncSeparate(GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
+  gl.DepthFunc(GL_LESS);
+  gl.DepthMask(GL_TRUE);
+  for (GLenum e : {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST}) gl.Disable(e);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+}
+
 TEST(GpuContext, ReportSaysWhatWasRebuiltAndWhatWasSkipped) {
   Result<SkyRenderer> created = SkyRenderer::create(shared_context().loader());
   ASSERT_TRUE(created.ok());
@@ -404,18 +606,19 @@ TEST(GpuContext, ReportSaysWhatWasRebuiltAndWhatWasSkipped) {
   const SkyView view = small_fisheye();
   ASSERT_TRUE(render_view(renderer, view).ok());
   RenderReport r = renderer.last_report();
-  EXPECT_TRUE(r.program_built && r.table_built && r.table_uploaded && r.uniforms_uploaded &&
-              r.drawn)
-      << r.summary();
+  EXPECT_TRUE(r.program_built && r.table_built && r.uniforms_uploaded && r.drawn) << r.summary();
+  EXPECT_FALSE(r.colour_fit_built) << "the spectral mode fits nothing: " << r.summary();
   EXPECT_EQ(r.bands, 6);
   EXPECT_EQ(r.wavelengths, 24);
   EXPECT_GT(r.table_build_ms, 0.0);
+  // OSMesa's llvmpipe has compute shaders: the automatic choice takes them.
+  EXPECT_TRUE(r.table_compute_shader) << r.summary();
+  EXPECT_NE(r.summary().find("rebuilt on the GPU"), std::string::npos) << r.summary();
 
   // Same frame again: nothing but the pass.
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
-  EXPECT_FALSE(r.program_built || r.table_built || r.table_uploaded || r.uniforms_uploaded)
-      << r.summary();
+  EXPECT_FALSE(r.program_built || r.table_built || r.uniforms_uploaded) << r.summary();
   EXPECT_TRUE(r.drawn);
   EXPECT_NE(r.summary().find("table: skipped"), std::string::npos) << r.summary();
 
@@ -432,7 +635,7 @@ TEST(GpuContext, ReportSaysWhatWasRebuiltAndWhatWasSkipped) {
   EXPECT_TRUE(renderer.last_report().params_changed);
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
-  EXPECT_FALSE(r.table_built || r.table_uploaded || r.program_built) << r.summary();
+  EXPECT_FALSE(r.table_built || r.program_built) << r.summary();
   EXPECT_TRUE(r.uniforms_uploaded);
 
   // Nor does a fog: a GL mode is uniforms only; the fog medium is a program of
@@ -444,21 +647,21 @@ TEST(GpuContext, ReportSaysWhatWasRebuiltAndWhatWasSkipped) {
   ASSERT_TRUE(renderer.set_atmosphere(foggy).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
-  EXPECT_FALSE(r.table_built || r.table_uploaded || r.program_built) << r.summary();
+  EXPECT_FALSE(r.table_built || r.program_built) << r.summary();
   EXPECT_TRUE(r.uniforms_uploaded);
   foggy.fog->mode = FogMode::kMedium;
   foggy.fog->extinction_per_m = SpectrumSpec::constant(1e-3);
   ASSERT_TRUE(renderer.set_atmosphere(foggy).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
-  EXPECT_FALSE(r.table_built || r.table_uploaded) << r.summary();
+  EXPECT_FALSE(r.table_built) << r.summary();
   EXPECT_TRUE(r.program_built && r.uniforms_uploaded) << r.summary();
 
   // The aerosols do: table rebuilt and uploaded.
   ASSERT_TRUE(renderer.set_atmosphere(earth_hazy_preset()).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
-  EXPECT_TRUE(r.table_built && r.table_uploaded && r.uniforms_uploaded) << r.summary();
+  EXPECT_TRUE(r.table_built && r.uniforms_uploaded) << r.summary();
   EXPECT_TRUE(r.program_built) << "the fog medium went: " << r.summary();
   ASSERT_TRUE(render_view(renderer, view).ok());
   EXPECT_FALSE(renderer.last_report().program_built);
@@ -467,8 +670,36 @@ TEST(GpuContext, ReportSaysWhatWasRebuiltAndWhatWasSkipped) {
   ASSERT_TRUE(renderer.set_colour(ColourSettings::rgb()).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   r = renderer.last_report();
-  EXPECT_TRUE(r.program_built && r.table_built) << r.summary();
+  EXPECT_TRUE(r.program_built && r.table_built && r.colour_fit_built) << r.summary();
   EXPECT_EQ(r.bands, 1);
+  EXPECT_GT(r.colour_fit_ms, 0.0);
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  r = renderer.last_report();
+  EXPECT_FALSE(r.table_built || r.colour_fit_built || r.uniforms_uploaded) << r.summary();
+
+  // In the RGB mode, a GL fog (its colour, its density) changes neither the
+  // table nor the colour fit, which trains on the sky alone: uniforms only.
+  AtmosphereParams hazy_fog = earth_hazy_preset();
+  hazy_fog.fog = FogParams{};
+  hazy_fog.fog->mode = FogMode::kExp;
+  hazy_fog.fog->density_per_m = 1e-3;
+  hazy_fog.fog->colour = glm::dvec3(0.5, 0.6, 0.7);
+  for (const glm::dvec3& colour : {glm::dvec3(0.5, 0.6, 0.7), glm::dvec3(2.0, 1.0, 0.5)}) {
+    hazy_fog.fog->colour = colour;
+    ASSERT_TRUE(renderer.set_atmosphere(hazy_fog).ok());
+    EXPECT_TRUE(renderer.last_report().params_changed);
+    ASSERT_TRUE(render_view(renderer, view).ok());
+    r = renderer.last_report();
+    EXPECT_FALSE(r.table_built || r.colour_fit_built || r.program_built) << r.summary();
+    EXPECT_TRUE(r.uniforms_uploaded) << r.summary();
+  }
+  // The albedo enters the fit (the ground is in its training spectra), not
+  // the table.
+  hazy_fog.ground_albedo = SpectrumSpec::constant(0.3);
+  ASSERT_TRUE(renderer.set_atmosphere(hazy_fog).ok());
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  r = renderer.last_report();
+  EXPECT_TRUE(r.colour_fit_built && !r.table_built) << r.summary();
 
   // prepare() builds without drawing.
   ASSERT_TRUE(renderer.set_colour(ColourSettings::spectral(8)).ok());

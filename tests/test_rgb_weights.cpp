@@ -241,12 +241,13 @@ TEST(RgbWeights, FittedWeightsStayWithinTheirRegressionBounds) {
   }
 }
 
-// The statistics with weights trained at half the march's intervals (16) stay
-// within 15% of the default's (or within 0.05% luminance / 0.1 dE00
-// where they are that small): what the bounds' margin is derived from.
+// The statistics with weights trained at half the march's intervals (8 of
+// the default 16) stay within 15% of the default's (or within 0.05% luminance
+// / 0.1 dE00 where they are that small): what the bounds' margin is derived
+// from.
 TEST(RgbWeights, FitIsInsensitiveToItsTrainingQuadrature) {
   SkyColourFitOptions coarse;
-  coarse.view_samples = 16;
+  coarse.view_samples = SkyColourFitOptions{}.view_samples / 2;
   const std::vector<double> rgb = rgb_wavelengths_nm();
   double largest = 0.0;  // relative change, where above the floors
   for (const char* name : {"earth", "earth-hazy", "earth-rayleigh-only"}) {
@@ -271,15 +272,18 @@ TEST(RgbWeights, FitIsInsensitiveToItsTrainingQuadrature) {
   std::printf("largest relative change with half the training quadrature: %.1f%%\n", 100 * largest);
 }
 
-// Cost: the fit per atmosphere (training spectra included), printed; it runs when
-// the renderer's atmosphere or wavelengths change, beside a ~1 s table build.
+// Cost: the CPU fit per atmosphere (training spectra included), printed (the
+// renderer marches the training spectra on the GPU instead:
+// tests/test_gpu_colour_fit.cpp, bench_gpu_tables).
 TEST(RgbWeights, FitCostAndTrainingSet) {
   for (const char* name : {"earth", "earth-hazy", "earth-rayleigh-only"}) {
     const SkyColourFit fit = fit_sky_xyz_weights(*preset(name), rgb_wavelengths_nm());
     std::printf("%-19s fit: %d training spectra, %.1f ms, relative XYZ error mean %.4f, rms %.4f\n",
                 name, fit.training_spectra, 1e3 * fit.seconds, fit.mean_relative_error,
                 fit.rms_relative_error);
-    EXPECT_GT(fit.training_spectra, 1000);
+    // 11 sun elevations x 4 altitudes x 9 x 2 views, less the darkest, plus
+    // the sun disks: a training set far larger than the 9 weights it fits.
+    EXPECT_GT(fit.training_spectra, 600);
     EXPECT_GT(fit.rms_relative_error, 0.0);
     EXPECT_LT(fit.rms_relative_error, 0.1);
   }

@@ -9,6 +9,7 @@
 #include "atmosphere/colour.h"
 #include "atmosphere/units.h"
 #include "marched_spectra.h"
+#include "sky_colour_fit.h"
 
 namespace atmosphere {
 
@@ -50,74 +51,98 @@ struct Training {
 
 }  // namespace
 
-SkyColourFit fit_sky_xyz_weights(const AtmosphereParams& params,
-                                 const std::vector<double>& wavelengths_nm,
-                                 const SkyColourFitOptions& options) {
-  const auto begin = std::chrono::steady_clock::now();
-  const size_t n = wavelengths_nm.size();
-  const std::vector<double>& full = options.reference_wavelengths_nm;
-  const std::vector<glm::dvec3> full_weights = spectrum_to_xyz_weights(full);
-
-  // One march gives both: the full spectrum's wavelengths, then those of the
-  // fit that are not among them.
-  std::vector<double> marched = full;
-  std::vector<size_t> sample_index(n);
-  for (size_t i = 0; i < n; ++i) {
-    const auto found = std::find(full.begin(), full.end(), wavelengths_nm[i]);
-    if (found != full.end()) {
-      sample_index[i] = static_cast<size_t>(found - full.begin());
-    } else {
-      sample_index[i] = marched.size();
-      marched.push_back(wavelengths_nm[i]);
-    }
-  }
-  MarchedSpectraOptions march_options;
-  march_options.view_samples = options.view_samples;
-  const MarchedSpectra spectra_of(params, marched, march_options);
-
-  // Training spectra, kept with their luminance until the darkest are known.
-  std::vector<std::vector<double>> spectra;
-  std::vector<bool> is_sun_disk;
+std::vector<SkyColourTrainingRay> sky_colour_training_rays(const SkyColourFitOptions& options) {
+  std::vector<SkyColourTrainingRay> rays;
   for (double altitude : options.altitudes_m) {
     for (double elevation : options.sun_elevations_deg) {
-      const glm::dvec3 sun = direction_from_angles(elevation * kPi / 180.0, 0.0);
+      SkyColourTrainingRay ray;
+      ray.altitude_m = altitude;
+      ray.sun = direction_from_angles(elevation * kPi / 180.0, 0.0);
       for (int e = 0; e < options.view_elevations; ++e) {
         const double view_elevation = kPi * ((e + 0.5) / options.view_elevations - 0.5);
         for (int a = 0; a < options.view_azimuths; ++a) {
           const double view_azimuth = kPi * (a + 0.5) / options.view_azimuths;
-          spectra.push_back(spectra_of.radiance(
-              altitude, direction_from_angles(view_elevation, view_azimuth), sun, false));
-          is_sun_disk.push_back(false);
+          ray.direction = direction_from_angles(view_elevation, view_azimuth);
+          rays.push_back(ray);
         }
       }
       // The sun disk, where the sun is above the camera's horizon (the disk adds
-      // to the sky there).
-      const std::vector<double> sky = spectra_of.radiance(altitude, sun, sun, false);
-      std::vector<double> disk = spectra_of.radiance(altitude, sun, sun, true);
-      if (disk == sky) continue;
-      spectra.push_back(std::move(disk));
-      is_sun_disk.push_back(true);
+      // to the sky there): the sky along the sun without it, then with it.
+      ray.direction = ray.sun;
+      ray.kind = SkyColourTrainingRay::kSunSky;
+      rays.push_back(ray);
+      ray.kind = SkyColourTrainingRay::kSunDisk;
+      rays.push_back(ray);
     }
   }
-  auto luminance = [&](const std::vector<double>& l) {
-    double y = 0.0;
-    for (size_t j = 0; j < full.size(); ++j) y += full_weights[j].y * l[j];
-    return y;
-  };
+  return rays;
+}
+
+SkyColourFit fit_sky_xyz_weights(const AtmosphereParams& params,
+                                 const std::vector<double>& wavelengths_nm,
+                                 const SkyColourFitOptions& options) {
+  const auto begin = std::chrono::steady_clock::now();
+  // Two outputs of the march per ray: the fit's wavelengths' radiance (groups
+  // of three) and the full spectrum's XYZ (one march over all its bands).
+  std::vector<MarchedGroup> groups = radiance_groups(wavelengths_nm);
+  MarchedGroup full;
+  full.wavelengths_nm = options.reference_wavelengths_nm;
+  full.weights = spectrum_to_xyz_weights(full.wavelengths_nm);
+  groups.push_back(full);
+  MarchedSpectraOptions march_options;
+  march_options.view_samples = options.view_samples;
+  march_options.table_width = options.table_width;
+  march_options.table_height = options.table_height;
+  march_options.table_samples = options.table_samples;
+  const MarchedSpectra march(params, groups, march_options);
+
+  const std::vector<SkyColourTrainingRay> rays = sky_colour_training_rays(options);
+  std::vector<SkyColourTrainingSpectrum> spectra(rays.size());
+  for (size_t t = 0; t < rays.size(); ++t) {
+    const SkyColourTrainingRay& ray = rays[t];
+    const std::vector<glm::dvec3> out =
+        march.radiance(ray.altitude_m, ray.direction, ray.sun, ray.sun_disk());
+    for (size_t i = 0; i < wavelengths_nm.size(); ++i) {
+      spectra[t].samples.push_back(out[i / 3][static_cast<glm::length_t>(i % 3)]);
+    }
+    spectra[t].xyz = out.back();
+  }
+  SkyColourFit fit = fit_sky_xyz_weights_to_spectra(rays, spectra, wavelengths_nm, options);
+  fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return fit;
+}
+
+SkyColourFit fit_sky_xyz_weights_to_spectra(const std::vector<SkyColourTrainingRay>& rays,
+                                            const std::vector<SkyColourTrainingSpectrum>& spectra,
+                                            const std::vector<double>& wavelengths_nm,
+                                            const SkyColourFitOptions& options) {
+  const size_t n = wavelengths_nm.size();
+  // The training spectra: the sky rays, and the sun disk where it is visible
+  // (where it changes what the ray sees).
+  std::vector<size_t> used;
+  for (size_t t = 0; t < rays.size() && t < spectra.size(); ++t) {
+    if (rays[t].kind == SkyColourTrainingRay::kSunSky) continue;
+    if (rays[t].kind == SkyColourTrainingRay::kSunDisk && t > 0 &&
+        rays[t - 1].kind == SkyColourTrainingRay::kSunSky && spectra[t].xyz == spectra[t - 1].xyz &&
+        spectra[t].samples == spectra[t - 1].samples) {
+      continue;
+    }
+    used.push_back(t);
+  }
   double brightest_sky = 0.0;
-  for (size_t t = 0; t < spectra.size(); ++t) {
-    if (!is_sun_disk[t]) brightest_sky = std::max(brightest_sky, luminance(spectra[t]));
+  for (size_t t : used) {
+    if (rays[t].kind == SkyColourTrainingRay::kSky) {
+      brightest_sky = std::max(brightest_sky, spectra[t].xyz.y);
+    }
   }
   Training training;
-  for (const std::vector<double>& l : spectra) {
-    const double y = luminance(l);
+  for (size_t t : used) {
+    const double y = spectra[t].xyz.y;
     if (!(y > options.min_relative_luminance * brightest_sky) || !std::isfinite(y)) continue;
-    glm::dvec3 xyz(0.0);
-    for (size_t j = 0; j < full.size(); ++j) xyz += full_weights[j] * l[j];
     std::vector<double> samples(n);
-    for (size_t i = 0; i < n; ++i) samples[i] = l[sample_index[i]] / y;
+    for (size_t i = 0; i < n; ++i) samples[i] = spectra[t].samples[i] / y;
     training.samples.push_back(std::move(samples));
-    training.xyz.push_back(xyz / y);
+    training.xyz.push_back(spectra[t].xyz / y);
   }
 
   // Weighted normal equations of the three (X, Y, Z) least-squares problems,
@@ -173,8 +198,26 @@ SkyColourFit fit_sky_xyz_weights(const AtmosphereParams& params,
     fit.mean_relative_error = sum / static_cast<double>(count);
     fit.rms_relative_error = std::sqrt(sum_sq / static_cast<double>(count));
   }
-  fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return fit;
+}
+
+AtmosphereParams sky_colour_fit_inputs(const AtmosphereParams& params) {
+  AtmosphereParams inputs = params;
+  if (!inputs.fog) return inputs;
+  if (inputs.fog->mode != FogMode::kMedium) {
+    inputs.fog.reset();
+    return inputs;
+  }
+  // A medium: its GL-mode fields (start, end, density, colour, distance) are
+  // not read (make_fog_parameters passes them on, the march never looks).
+  const FogParams defaults;
+  FogParams& fog = *inputs.fog;
+  fog.start_m = defaults.start_m;
+  fog.end_m = defaults.end_m;
+  fog.density_per_m = defaults.density_per_m;
+  fog.colour = defaults.colour;
+  fog.distance = defaults.distance;
+  return inputs;
 }
 
 std::vector<glm::dvec3> fitted_linear_srgb_weights(const AtmosphereParams& params,

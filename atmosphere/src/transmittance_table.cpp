@@ -106,18 +106,14 @@ Result<TransmittanceTable> build_transmittance_table(const AtmosphereParams& par
 
   // Each texel's column densities do not depend on wavelength, so they are
   // integrated once and turned into every band's optical depth with
-  // get_extinction: the same maths as compute_transmittance_table_texel (which a
-  // GPU build would run per layer), one quadrature instead of one per band.
+  // get_extinction: the same maths as the GPU's build
+  // (gl/passes/transmittance_table_pass.h), one quadrature for every band.
   auto build_rows = [&](int row_begin, int row_end) {
     for (int j = row_begin; j < row_end; ++j) {
       for (int i = 0; i < table.width; ++i) {
-        const shader::vec2 uv((static_cast<float>(i) + 0.5f) / static_cast<float>(table.width),
-                              (static_cast<float>(j) + 0.5f) / static_cast<float>(table.height));
-        float r = 0.0f;
-        float mu = 0.0f;
-        shader::get_r_mu_from_transmittance_texture_uv(atmosphere, uv, r, mu);
-        const shader::vec3 column = shader::compute_column_density_to_top_atmosphere_boundary(
-            atmosphere, r, mu, options.samples);
+        const shader::vec3 column = shader::compute_transmittance_table_texel_column(
+            atmosphere, shader::vec2(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f),
+            options.samples);
         const std::size_t texel =
             (static_cast<std::size_t>(j) * static_cast<std::size_t>(table.width) +
              static_cast<std::size_t>(i)) *
@@ -152,33 +148,33 @@ Result<TransmittanceTable> build_transmittance_table(const AtmosphereParams& par
   return table;
 }
 
+std::vector<double> transmittance_table_key(const AtmosphereParams& params,
+                                            const std::vector<double>& wavelengths_nm,
+                                            const TransmittanceTableOptions& options) {
+  std::vector<double> key;
+  if (!validate(params).ok()) return key;
+  const std::vector<shader::AtmosphereBand> bands = make_atmosphere_bands(params, wavelengths_nm);
+  const shader::AtmosphereParameters a = make_atmosphere_parameters(
+      params, static_cast<int>(bands.size()), options.width, options.height);
+  key = {a.bottom_radius, a.top_radius, static_cast<double>(options.width),
+         static_cast<double>(options.height), static_cast<double>(options.samples)};
+  for (const shader::DensityProfile* p : {&a.rayleigh_density, &a.mie_density, &a.ozone_density}) {
+    key.insert(key.end(),
+               {static_cast<double>(p->type), p->scale_height, p->center, p->half_width});
+  }
+  for (const shader::AtmosphereBand& b : bands) {
+    for (int c = 0; c < 4; ++c) {
+      key.insert(key.end(), {b.rayleigh_scattering[c], b.mie_extinction[c], b.ozone_absorption[c]});
+    }
+  }
+  key.insert(key.end(), wavelengths_nm.begin(), wavelengths_nm.end());
+  return key;
+}
+
 Result<TransmittanceTableCache::Lookup> TransmittanceTableCache::get(
     const AtmosphereParams& params, const std::vector<double>& wavelengths_nm,
     const TransmittanceTableOptions& options) {
-  // The key holds exactly what the table is computed from: the float shader
-  // parameters it reads (radii, profiles, extinction per wavelength), the
-  // wavelengths and the build settings. Parameters that differ only below float
-  // precision give the same table, and are not a change.
-  std::vector<double> key;
-  if (validate(params).ok()) {
-    const std::vector<shader::AtmosphereBand> bands = make_atmosphere_bands(params, wavelengths_nm);
-    const shader::AtmosphereParameters a = make_atmosphere_parameters(
-        params, static_cast<int>(bands.size()), options.width, options.height);
-    key = {a.bottom_radius, a.top_radius, static_cast<double>(options.width),
-           static_cast<double>(options.height), static_cast<double>(options.samples)};
-    for (const shader::DensityProfile* p :
-         {&a.rayleigh_density, &a.mie_density, &a.ozone_density}) {
-      key.insert(key.end(),
-                 {static_cast<double>(p->type), p->scale_height, p->center, p->half_width});
-    }
-    for (const shader::AtmosphereBand& b : bands) {
-      for (int c = 0; c < 4; ++c) {
-        key.insert(key.end(),
-                   {b.rayleigh_scattering[c], b.mie_extinction[c], b.ozone_absorption[c]});
-      }
-    }
-    key.insert(key.end(), wavelengths_nm.begin(), wavelengths_nm.end());
-  }
+  std::vector<double> key = transmittance_table_key(params, wavelengths_nm, options);
   if (table_ != nullptr && !key.empty() && key == key_) return Lookup{table_.get(), false};
 
   Result<TransmittanceTable> built = build_transmittance_table(params, wavelengths_nm, options);

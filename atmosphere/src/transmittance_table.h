@@ -87,6 +87,15 @@ Result<TransmittanceTable> build_transmittance_table(const AtmosphereParams& par
                                                      const std::vector<double>& wavelengths_nm,
                                                      const TransmittanceTableOptions& options = {});
 
+// Exactly what a table is computed from: the float shader parameters it reads
+// (radii, density profiles, each band's extinction coefficients), the
+// wavelengths, and the size and sample count (not the thread count). Two calls
+// whose keys are equal build the same table; parameters that differ only below
+// float precision are no change. Empty for parameters that do not validate.
+std::vector<double> transmittance_table_key(const AtmosphereParams& params,
+                                            const std::vector<double>& wavelengths_nm,
+                                            const TransmittanceTableOptions& options);
+
 // Keeps the last table built and rebuilds it only when something it depends on
 // changed: the radii, the media's presence, extinction coefficients (at the
 // wavelengths) and density profiles, the wavelengths, and the size and sample

@@ -8,9 +8,11 @@
 //                      [--mode spectral|rgb|both] [--shadow table|march]
 //                      [--view-samples 16 32] [--reference-wavelengths 48]
 //                      [--reference-view-samples 256] [--preset earth]
-// --gpu-wavelengths and --view-samples take one or more values: every combination
-// is compared against the same reference render of each view (the expensive
-// part), one row each.
+//                      [--transmittance 512x256x250 128x64x64]
+// --gpu-wavelengths, --view-samples and --transmittance (the transmittance
+// table's width x height x quadrature intervals) take one or more values:
+// every combination is compared against the same reference render of each
+// view (the expensive part), one row each.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -37,6 +39,11 @@ bool parse_size(const std::string& text, int* w, int* h) {
   return std::sscanf(text.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0;
 }
 
+bool parse_table(const std::string& text, int* w, int* h, int* samples) {
+  return std::sscanf(text.c_str(), "%dx%dx%d", w, h, samples) == 3 && *w > 0 && *h > 0 &&
+         *samples > 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,6 +64,7 @@ int main(int argc, char** argv) {
   int sky_view_samples = QualitySettings{}.sky_view_samples;
   std::string error_images;
   std::vector<double> altitudes = {0, 1000, 10000, 60000, 100000};
+  std::vector<std::string> tables;
   app.add_option("--size", fisheye_size, "Fisheye size (square), pixels")->capture_default_str();
   app.add_option("--equirect-size", equirect_size, "Equirect size WxH")->capture_default_str();
   app.add_option("--gpu-wavelengths", gpu_wavelengths, "Spectral mode wavelengths (one or more)")
@@ -81,6 +89,9 @@ int main(int argc, char** argv) {
   app.add_option("--sky-view-size", sky_view_size, "Sky-view table WxH (default: the library's)");
   app.add_option("--sky-view-samples", sky_view_samples, "Sky-view table march intervals")
       ->capture_default_str();
+  app.add_option("--transmittance", tables,
+                 "Transmittance tables WxHxS (width, height, quadrature intervals; one or more; "
+                 "default: the library's)");
   app.add_option("--error-images", error_images,
                  "Directory for a PNG of each view's relative luminance error (white = 10%)");
   CLI11_PARSE(app, argc, argv);
@@ -111,31 +122,47 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "atmosphere-compare: %s\n", context.message().c_str());
     return 1;
   }
-  std::vector<std::pair<std::string, ColourSettings>> modes;
+  std::vector<std::pair<std::string, ColourSettings>> colours;
   if (mode != "rgb") {
     for (int n : gpu_wavelengths) {
-      modes.emplace_back("spectral" + std::to_string(n), ColourSettings::spectral(n));
+      colours.emplace_back("spectral" + std::to_string(n), ColourSettings::spectral(n));
     }
   }
-  if (mode != "spectral") modes.emplace_back("rgb", ColourSettings::rgb());
-
+  if (mode != "spectral") colours.emplace_back("rgb", ColourSettings::rgb());
+  // One renderer per (colour, transmittance table).
+  std::vector<std::pair<std::string, QualitySettings>> qualities;
+  for (const std::string& t : tables) {
+    QualitySettings q = quality;
+    if (!parse_table(t, &q.transmittance_width, &q.transmittance_height,
+                     &q.transmittance_samples)) {
+      std::fprintf(stderr, "atmosphere-compare: --transmittance must be WxHxS, got %s\n",
+                   t.c_str());
+      return 2;
+    }
+    qualities.emplace_back("/t" + t, q);
+  }
+  if (qualities.empty()) qualities.emplace_back("", quality);
+  std::vector<std::string> modes;
   std::vector<SkyRenderer> renderers;
-  for (const auto& m : modes) {
-    Result<SkyRenderer> r = SkyRenderer::create(context->loader());
-    if (!r) {
-      std::fprintf(stderr, "atmosphere-compare: %s\n", r.message().c_str());
-      return 1;
+  for (const auto& c : colours) {
+    for (const auto& q : qualities) {
+      Result<SkyRenderer> r = SkyRenderer::create(context->loader());
+      if (!r) {
+        std::fprintf(stderr, "atmosphere-compare: %s\n", r.message().c_str());
+        return 1;
+      }
+      (void)r.value().set_atmosphere(*params);
+      if (Status s = r.value().set_quality(q.second); !s) {
+        std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
+        return 2;
+      }
+      if (Status s = r.value().set_colour(c.second); !s) {
+        std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
+        return 2;
+      }
+      modes.push_back(c.first + q.first);
+      renderers.push_back(std::move(r).value());
     }
-    (void)r.value().set_atmosphere(*params);
-    if (Status s = r.value().set_quality(quality); !s) {
-      std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
-      return 2;
-    }
-    if (Status s = r.value().set_colour(m.second); !s) {
-      std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
-      return 2;
-    }
-    renderers.push_back(std::move(r).value());
   }
   ReferenceOptions reference_options;
   reference_options.wavelengths_nm = uniform_wavelengths(reference_wavelengths);
@@ -158,7 +185,7 @@ int main(int argc, char** argv) {
       v.draw.view_samples = n;
       v.draw.shadow =
           shadow == "march" ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
-      v.name = modes[m].first + (view_samples.size() > 1 ? "/v" + std::to_string(n) : "");
+      v.name = modes[m] + (view_samples.size() > 1 ? "/v" + std::to_string(n) : "");
       variants.push_back(v);
     }
   }
@@ -168,7 +195,7 @@ int main(int argc, char** argv) {
       "GPU view samples %s, shadow %s\n",
       context->description().c_str(), reference_wavelengths, reference_view_samples,
       reference_shadow_samples, preset_name.c_str(), samples_text.c_str(), shadow.c_str());
-  std::printf("%-9s %9s %6s %-11s %9s %9s %9s %8s %8s %8s\n", "camera", "alt_m", "sun", "mode",
+  std::printf("%-9s %9s %6s %-24s %9s %9s %9s %8s %8s %8s\n", "camera", "alt_m", "sun", "mode",
               "mean_dL", "p99_dL", "max_dL", "mean_dE", "p99_dE", "max_dE");
   struct Worst {
     double mean = 0, p99 = 0, de_mean = 0, de_p99 = 0;
@@ -227,7 +254,7 @@ int main(int argc, char** argv) {
                           elevation, variants[m].name.c_str());
             (void)write_png(name, errors);
           }
-          std::printf("%-9s %9.0f %6.1f %-11s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
+          std::printf("%-9s %9.0f %6.1f %-24s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
                       model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,
                       variants[m].name.c_str(), 100 * d.mean_relative_luminance_error,
                       100 * d.p99_relative_luminance_error, 100 * d.max_relative_luminance_error,
@@ -243,7 +270,7 @@ int main(int argc, char** argv) {
     }
   }
   for (size_t m = 0; m < variants.size(); ++m) {
-    std::printf("worst %-11s mean_dL %.3f%%  p99_dL %.3f%%  mean_dE %.3f  p99_dE %.3f\n",
+    std::printf("worst %-24s mean_dL %.3f%%  p99_dL %.3f%%  mean_dE %.3f  p99_dE %.3f\n",
                 variants[m].name.c_str(), 100 * worst[m].mean, 100 * worst[m].p99, worst[m].de_mean,
                 worst[m].de_p99);
   }

@@ -255,9 +255,13 @@ class GpuBackend final : public Backend {
     const RenderReport report = renderer->last_report();
     if (options.progress) options.progress(1.0);
     char summary[200];
-    std::snprintf(summary, sizeof summary, "%s, %d wavelengths, table %dx%dx%d built in %.0f ms%s",
+    // The table is built on the GPU, asynchronously: the report's time is
+    // the passes' issue, not their run (bench_gpu_tables times that).
+    std::snprintf(summary, sizeof summary,
+                  "%s, %d wavelengths, table %dx%dx%d built on the GPU (%s shaders)%s",
                   colour_ == "rgb" ? "rgb" : "spectral", report.wavelengths, report.table_mu_size,
-                  report.table_r_size, report.bands, report.table_build_ms, depth_note.c_str());
+                  report.table_r_size, report.bands,
+                  report.table_compute_shader ? "compute" : "fragment", depth_note.c_str());
     out.summary = summary;
     return out;
   }

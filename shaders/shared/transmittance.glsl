@@ -143,6 +143,23 @@ vec3 compute_column_density_to_top_atmosphere_boundary(IN(AtmosphereParameters) 
   return column;
 }
 
+// The column densities (m) of the table's texel whose centre is `texel_centre`
+// texels from the table's corner ((i + 0.5, j + 0.5) for texel i of a row, row
+// j: gl_FragCoord.xy in a fragment shader, the invocation's texel + 0.5 in a
+// compute shader), with `samples` intervals per part of its ray. Every build
+// of the table (the GPU's passes, the CPU's reference build) calls this, so
+// that a texel means the same (r, mu) in all of them; a band's optical depth is
+// then get_extinction(band, column).
+vec3 compute_transmittance_table_texel_column(IN(AtmosphereParameters) atmosphere,
+                                              vec2 texel_centre, int samples) {
+  vec2 uv = texel_centre / vec2(float(atmosphere.transmittance_width),
+                                float(atmosphere.transmittance_height));
+  float r;
+  float mu;
+  get_r_mu_from_transmittance_texture_uv(atmosphere, uv, r, mu);
+  return compute_column_density_to_top_atmosphere_boundary(atmosphere, r, mu, samples);
+}
+
 // ---------------------------------------------------------------------------
 // Table lookups
 // ---------------------------------------------------------------------------

@@ -38,10 +38,34 @@ struct QualitySettings {
   int sky_view_samples = 32;
   // The transmittance table: texels along the view zenith cosine and the
   // altitude, [2, 4096]; quadrature intervals per part of each texel's ray,
-  // [1, 4096].
-  int transmittance_width = 512;
-  int transmittance_height = 256;
-  int transmittance_samples = 250;
+  // [1, 4096]. Built on the GPU when the atmosphere changes. The defaults are
+  // the cheapest measured that keep the sky where 512 x 256 x 250 (the CPU
+  // build's default, max 5.7e-4 relative error of T) puts it: over the view
+  // suite of tests/test_gpu_vs_reference.cpp (atmosphere-compare --size 48
+  // --equirect-size 64x32 --sky march --transmittance ...), each view's mean
+  // and p99 luminance error and p99 CIEDE2000 move from 512 x 256 x 250's by
+  // at most (mean / p99 / dE00; the GPU build's time, 24 wavelengths,
+  // llvmpipe on one thread, min of 10, bench_gpu_tables --sweep; max / mean
+  // relative error of T, 48 wavelengths, T > 1e-4, bench_transmittance_table):
+  //   512 x 256 x 250: 0 (the worst view: 0.213% / 1.336% / 0.629)   201 ms, 5.7e-4 / 4.2e-5
+  //   256 x 128 x 128: 0.005% / 0.007% / 0.003    28 ms
+  //   256 x 128 x  64: 0.018% / 0.050% / 0.004    16 ms, 3.4e-3 / 3.0e-4
+  //   192 x  96 x  96: 0.011% / 0.014% / 0.006    14 ms, 2.7e-3 / 1.7e-4
+  //   256 x  64 x  64: 0.023% / 0.055% / 0.008   9.3 ms, 8.5e-3 / 4.0e-4
+  //   128 x  64 x  64: 0.021% / 0.056% / 0.016   3.8 ms, 8.5e-3 / 5.0e-4 (default)
+  //   128 x  32 x  32: 0.059% / 0.185% / 0.028   1.1 ms
+  //    64 x  32 x  32: 0.050% / 0.128% / 0.049   0.5 ms, 2.2e-2 / 2.2e-3
+  // The worst view's errors stay 0.21% / 1.28% / 0.63 at the default: the sky
+  // sees the table only in the sunlight, whose error its own (view march,
+  // wavelengths) dominates; the table's rows matter more than its width. A
+  // scene's aerial perspective sees more of it: the demo's hazy sunset
+  // (atmosphere-render --scene demo --size 96x64 --preset earth-hazy
+  // --sun-elevation 2 --sun-azimuth 20) has a p99 luminance error of 0.42%
+  // against the reference here, 0.24% at 512 x 256 x 250 (mean 0.034% and
+  // 0.037%).
+  int transmittance_width = 128;
+  int transmittance_height = 64;
+  int transmittance_samples = 64;
   // The aerial perspective: texels of the volume across the image, [2, 512];
   // slices along the view rays, [2, 512]; march intervals per texel of a
   // slice, [1, 1024]; the last slice's distance (m), > 0, or 0 for the

@@ -20,21 +20,37 @@
 // that context current. It keeps no global state: two renderers, in one context
 // or in two, are independent.
 //
-// Work skipped. The transmittance table is built on the CPU (from the shared
-// GLSL/C++ maths) and uploaded only when the parameters it depends on or the
-// wavelengths change (a fog or a colour change does not rebuild it); the
-// atmosphere's uniform buffer is re-sent only when the atmosphere, its fog or
-// the colour change; the programs are built once. last_report() says what the
-// last call rebuilt and what it skipped.
+// Work skipped. The transmittance table is built on the GPU (from the shared
+// GLSL/C++ maths: compute shaders where the context has them, else
+// fragment-shader passes; RendererOptions::table_build) only when the
+// parameters it depends on, the wavelengths or its quality knobs change (a fog
+// or a colour change does not rebuild it); the RGB mode's colour weights are
+// refitted (their training spectra marched on the GPU) only when the
+// parameters they depend on or the wavelengths change (not a GL fog mode);
+// the atmosphere's uniform buffer is re-sent only when the atmosphere, its fog
+// or the colour change; the programs are built once. A change of any
+// atmosphere parameter, everything rebuilt, costs 4.7 ms (spectral, 24
+// wavelengths) to 14.7 ms (RGB, its colour fit included) on llvmpipe on one
+// thread at the default quality (README, bench_gpu_tables). last_report()
+// says what the last call rebuilt and what it skipped.
 //
 // GL state. Each call changes, and restores before it returns, exactly the
 // state listed for the passes it runs (and nothing else); T is
 // RendererOptions::texture_unit and B RendererOptions::uniform_buffer_binding.
-//  - Table upload (prepare(), draw(), composite(), when the table is rebuilt):
-//    the active texture unit and unit T's GL_TEXTURE_2D_ARRAY binding; the pixel
-//    unpack parameters (GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _IMAGE_HEIGHT,
-//    _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES, _SWAP_BYTES, _LSB_FIRST) and the
-//    GL_PIXEL_UNPACK_BUFFER binding.
+//  - Atmosphere tables (prepare(), draw(), composite(), when the transmittance
+//    table is rebuilt or the RGB colour fit rerun): the current program, the
+//    vertex array binding and GL_ARRAY_BUFFER; the draw and read framebuffer
+//    bindings and the viewport; the active texture unit and units T's and
+//    T + 1's GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D and sampler
+//    bindings; the generic GL_UNIFORM_BUFFER binding and the indexed bindings
+//    B and B + 1; the pixel unpack parameters (GL_UNPACK_ALIGNMENT,
+//    _ROW_LENGTH, _IMAGE_HEIGHT, _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES,
+//    _SWAP_BYTES, _LSB_FIRST) and the GL_PIXEL_UNPACK_BUFFER binding; the
+//    pixel pack parameters (GL_PACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS,
+//    _SKIP_PIXELS) and the GL_PIXEL_PACK_BUFFER binding (the colour fit reads
+//    its training spectra back, which waits for the GPU); the enables, colour
+//    mask and polygon mode of the sky pass (below) and glDepthFunc /
+//    glDepthMask; with compute shaders, image unit 0's binding.
 //  - Uniform upload (every draw() and composite(); prepare() after a change):
 //    the generic GL_UNIFORM_BUFFER binding and the indexed GL_UNIFORM_BUFFER
 //    bindings B and B + 1 (buffer, offset and size).
@@ -203,6 +219,14 @@ struct CompositeOptions {
   int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
 };
 
+// How the renderer builds its tables on the GPU. The two paths compute the
+// same texels from the same shared maths.
+enum class TableBuild {
+  kAuto,            // compute shaders where the context has them, else fragment shaders
+  kComputeShader,   // compute shaders (OpenGL 4.3); create() fails on an older context
+  kFragmentShader,  // full-screen passes (render to texture), on every OpenGL 3.3 context
+};
+
 struct RendererOptions {
   // The texture units (0-based) the renderer binds its tables on while
   // drawing: texture_unit (the transmittance table), texture_unit + 1 (the
@@ -212,23 +236,30 @@ struct RendererOptions {
   // The uniform buffer binding points the renderer binds its atmosphere and
   // view blocks to (this and the next).
   int uniform_buffer_binding = 0;
+  // How the atmosphere's tables are built; kComputeShader is an error at
+  // create() on a context without compute shaders.
+  TableBuild table_build = TableBuild::kAuto;
 };
 
 // What the last set_*(), prepare() or draw() call rebuilt and what it skipped.
 struct RenderReport {
-  bool params_changed = false;     // set_atmosphere/set_colour saw a change
-  bool program_built = false;      // a pass's program was compiled and linked
-  bool table_built = false;        // the transmittance table was rebuilt on the CPU
-  bool table_uploaded = false;     // ... and uploaded to the GPU
-  bool uniforms_uploaded = false;  // the atmosphere's uniform buffer was re-sent
-  bool drawn = false;              // the sky pass ran
-  bool composited = false;         // the composite pass ran
-  bool sky_view_built = false;     // the sky-view table was rebuilt (the sun or the altitude moved)
-  bool sky_view_used = false;      // the sky pass looked the sky up in it (else it marched)
+  bool params_changed = false;        // set_atmosphere/set_colour saw a change
+  bool program_built = false;         // a pass's program was compiled and linked
+  bool table_built = false;           // the transmittance table was rebuilt (on the GPU)
+  bool table_compute_shader = false;  // ... by compute shaders (else by fragment-shader passes)
+  bool colour_fit_built = false;      // the RGB mode's colour weights were refitted (rgb_weights.h)
+  bool uniforms_uploaded = false;     // the atmosphere's uniform buffer was re-sent
+  bool drawn = false;                 // the sky pass ran
+  bool composited = false;            // the composite pass ran
+  bool sky_view_built = false;  // the sky-view table was rebuilt (the sun or the altitude moved)
+  bool sky_view_used = false;   // the sky pass looked the sky up in it (else it marched)
   bool aerial_volume_built = false;  // the aerial-perspective volume was rebuilt (the view moved)
   bool aerial_volume_used = false;   // the composite looked it up (else it marched per pixel)
-  double table_build_ms = 0.0;       // CPU time of the last table build
-  double table_upload_ms = 0.0;
+  // CPU time of the last table build: issuing its passes (the GPU runs them
+  // asynchronously, 3.7-4.4 ms to completion on llvmpipe on one thread at the
+  // default size: bench_gpu_tables).
+  double table_build_ms = 0.0;
+  double colour_fit_ms = 0.0;  // wall time of the last colour fit
   int table_mu_size = 0;
   int table_r_size = 0;
   int bands = 0;  // texture layers (4 wavelengths each)

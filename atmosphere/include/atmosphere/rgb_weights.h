@@ -65,15 +65,31 @@ struct SkyColourFitOptions {
   // spread over [-90, 90] deg times `view_azimuths` azimuths over [0, 180] deg (the
   // sky is symmetric about the sun's vertical), plus the sun disk where the sun is
   // above the camera's horizon. Half the sun elevations are below 6 deg: twilight
-  // spectra change fastest with elevation.
+  // spectra change fastest with elevation. Two azimuths (45 and 135 deg from
+  // the sun) rather than four halve the training (~670 spectra) and move each
+  // statistic of tests/test_rgb_weights.cpp by at most 3.5% (earth, day, max
+  // luminance error), most of them down (rayleigh-only by 8-9%): the sky's
+  // spectra change slowly with azimuth, with elevation and sun elevation fast.
   std::vector<double> altitudes_m = {0.0, 2000.0, 15000.0, 100000.0};
   std::vector<double> sun_elevations_deg = {-5.0, -3.0, -1.0, 1.0,  3.0, 6.0,
                                             12.0, 25.0, 45.0, 70.0, 90.0};
   int view_elevations = 9;
-  int view_azimuths = 4;
+  int view_azimuths = 2;
   // Intervals of the march along each training ray: the spectra's shapes
-  // matter, not their last digit.
-  int view_samples = 32;
+  // matter, not their last digit. Measured (tests/test_rgb_weights.cpp's
+  // statistics, all three presets, day and twilight): 16 moves every mean,
+  // p99 and max luminance and CIEDE2000 error by at most 4% from 32's (most
+  // by under 1%, as many down as up), at half the training's cost; 8 (one
+  // interval per march segment, no Simpson) moves them by up to 13%.
+  int view_samples = 16;
+  // The training march's own transmittance table (its size and quadrature
+  // intervals, as QualitySettings' transmittance knobs): coarse is enough, the
+  // spectra's shapes matter here, not their last digit. Measured as above:
+  // 64 x 32 x 32 moves the statistics by at most 0.3% from 128 x 64 x 64's,
+  // at an eighth of the cost.
+  int table_width = 64;
+  int table_height = 32;
+  int table_samples = 32;
   // Spectra darker than this fraction of the brightest training sky spectrum
   // (deep in the planet's shadow) are left out.
   double min_relative_luminance = 1e-7;
@@ -103,6 +119,14 @@ struct SkyColourFit {
 SkyColourFit fit_sky_xyz_weights(const AtmosphereParams& params,
                                  const std::vector<double>& wavelengths_nm,
                                  const SkyColourFitOptions& options = {});
+
+// `params` with every field the fit does not read reset to its default: the
+// GL fog modes (linear, exp, exp2) act on scene points only, in the
+// composite, never on the sky spectra the fit trains on, so a fog in one of
+// them is dropped, and a fog medium keeps only its medium fields. Two
+// atmospheres with equal inputs (compare their params_to_json) get the same
+// fit; the renderer refits only when they differ.
+AtmosphereParams sky_colour_fit_inputs(const AtmosphereParams& params);
 
 // The fitted weights times the XYZ -> linear sRGB matrix (linear, so it folds into
 // the weights): linear sRGB = sum_i weights[i] L(lambda_i), in cd m^-2.

@@ -5,8 +5,10 @@
 
 #include "atmosphere/colour.h"
 #include "atmosphere/rgb_weights.h"
+#include "atmosphere/spectrum.h"
 #include "gl/core/gl_state.h"
 #include "shader_uniforms.h"
+#include "transmittance_table.h"
 
 namespace atmosphere::gl {
 namespace {
@@ -29,37 +31,6 @@ void upload_buffer(const GlApi& gl, GLuint buffer, const void* data, std::size_t
 GpuAtmosphere::GpuAtmosphere(const GlApi& gl, const RendererOptions& options)
     : gl_(gl), options_(options) {}
 
-Status GpuAtmosphere::upload_table(const TransmittanceTable& t) {
-  GLint max_layers = 0;
-  GLint max_size = 0;
-  gl_.GetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &max_layers);
-  gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (t.layers > max_layers || t.width > max_size || t.height > max_size) {
-    return Error{"atmosphere renderer: the transmittance table (" + std::to_string(t.width) + "x" +
-                 std::to_string(t.height) + ", " + std::to_string(t.layers) +
-                 " layers) exceeds this context's limits (GL_MAX_TEXTURE_SIZE " +
-                 std::to_string(max_size) + ", GL_MAX_ARRAY_TEXTURE_LAYERS " +
-                 std::to_string(max_layers) + ")"};
-  }
-  GlStateDeclaration upload;
-  upload.texture_units = {options_.texture_unit};
-  upload.unpack = true;
-  GlStateScope scope(gl_, upload);
-  set_default_unpack_state(gl_);
-  if (!texture_) texture_ = make_texture(gl_);
-  gl_.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + options_.texture_unit));
-  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, texture_.get());
-  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 0);
-  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
-  gl_.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA32F, t.width, t.height, t.layers, 0, GL_RGBA,
-                 GL_FLOAT, t.data.data());
-  return check_gl_errors(gl_, "uploading the transmittance table");
-}
-
 Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSettings& colour,
                              const QualitySettings& quality, bool changed, RenderReport& report) {
   if (!atmosphere_buffer_) atmosphere_buffer_ = make_buffer(gl_);
@@ -71,40 +42,88 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
     gl_.SamplerParameteri(sampler_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl_.SamplerParameteri(sampler_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   }
-  if (changed || table_ == nullptr) {
-    TransmittanceTableOptions table_options;
-    table_options.width = quality.transmittance_width;
-    table_options.height = quality.transmittance_height;
-    table_options.samples = quality.transmittance_samples;
-    Result<TransmittanceTableCache::Lookup> lookup =
-        cache_.get(params, colour.wavelengths_nm, table_options);
-    if (!lookup) return Error{lookup.message()};
-    if (lookup->rebuilt) {
-      report.table_built = true;
-      report.table_build_ms = lookup->table->build_seconds * 1e3;
+  if (changed || !table_) {
+    const std::vector<double>& wavelengths = colour.wavelengths_nm;
+    // The colour weights. The RGB mode's three samples get XYZ weights fitted
+    // to this atmosphere's spectra, refitted only when the fit's inputs change
+    // (a GL fog mode is none of them); the spectral mode reconstructs its
+    // spectrum between the samples.
+    std::vector<glm::dvec3> xyz_weights;
+    if (colour.mode == ColourMode::kRgb) {
+      std::string key = params_to_json(sky_colour_fit_inputs(params));
+      for (double nm : wavelengths) key += " " + std::to_string(nm);
+      if (key != fit_key_) {
+        SkyColourFit fit;
+        if (ColourFitPass::handles(wavelengths)) {
+          // The training spectra marched on the GPU.
+          if (!colour_fit_) {
+            Result<TablePath> path = choose_table_path(gl_, options_.table_build);
+            if (!path) return Error{path.message()};
+            Result<ColourFitPass> created = ColourFitPass::create(gl_, bindings(), *path);
+            if (!created) return Error{created.message()};
+            colour_fit_.emplace(std::move(created).value());
+          }
+          bool built_program = false;
+          Result<SkyColourFit> fitted = colour_fit_->fit(params, wavelengths, built_program);
+          if (!fitted) return Error{fitted.message()};
+          fit = std::move(fitted).value();
+          if (built_program) report.program_built = true;
+        } else {
+          fit = fit_sky_xyz_weights(params, wavelengths);
+        }
+        fit_weights_ = fit.xyz_weights;
+        fit_key_ = std::move(key);
+        report.colour_fit_built = true;
+        report.colour_fit_ms = fit.seconds * 1e3;
+      }
+      xyz_weights = fit_weights_;
+    } else {
+      xyz_weights = spectrum_to_xyz_weights(wavelengths);
     }
-    if (lookup->rebuilt || !texture_ || table_ != lookup->table) {
-      const auto begin = std::chrono::steady_clock::now();
-      if (Status s = upload_table(*lookup->table); !s) return s;
-      report.table_uploaded = true;
-      report.table_upload_ms = milliseconds_since(begin);
+
+    // The atmosphere block (which the table is built from).
+    TransmittanceTableShape shape;
+    shape.bands = band_count(static_cast<int>(wavelengths.size()));
+    shape.width = quality.transmittance_width;
+    shape.height = quality.transmittance_height;
+    shape.samples = quality.transmittance_samples;
+    uniforms_ =
+        make_atmosphere_uniforms(params, wavelengths, xyz_weights, shape.width, shape.height);
+    {
+      GlStateScope scope(gl_, uniform_upload_state());
+      upload_buffer(gl_, atmosphere_buffer_.get(), &uniforms_, sizeof uniforms_);
     }
-    table_ = lookup->table;
-    // The RGB mode's three samples get XYZ weights fitted to this atmosphere's
-    // spectra; the spectral mode reconstructs its spectrum between the samples.
-    const std::vector<glm::dvec3> xyz_weights =
-        colour.mode == ColourMode::kRgb
-            ? fit_sky_xyz_weights(params, colour.wavelengths_nm).xyz_weights
-            : spectrum_to_xyz_weights(colour.wavelengths_nm);
-    uniforms_ = make_atmosphere_uniforms(params, colour.wavelengths_nm, xyz_weights, table_->width,
-                                         table_->height);
-    GlStateScope scope(gl_, uniform_upload_state());
-    upload_buffer(gl_, atmosphere_buffer_.get(), &uniforms_, sizeof uniforms_);
     report.uniforms_uploaded = true;
+
+    // The table, if what it is computed from changed.
+    TransmittanceTableOptions table_options;
+    table_options.width = shape.width;
+    table_options.height = shape.height;
+    table_options.samples = shape.samples;
+    std::vector<double> key = transmittance_table_key(params, wavelengths, table_options);
+    if (!table_ || table_->shape() != shape) {
+      Result<TablePath> path = choose_table_path(gl_, options_.table_build);
+      if (!path) return Error{path.message()};
+      table_.reset();
+      table_key_.clear();
+      Result<TransmittanceTablePass> created =
+          TransmittanceTablePass::create(gl_, bindings(), *path, shape);
+      if (!created) return Error{created.message()};
+      table_.emplace(std::move(created).value());
+      report.program_built = true;
+    }
+    if (key.empty() || key != table_key_) {
+      const auto begin = std::chrono::steady_clock::now();
+      table_->build(atmosphere_buffer_.get());
+      report.table_built = true;
+      report.table_build_ms = milliseconds_since(begin);
+      report.table_compute_shader = table_->path() == TablePath::kCompute;
+      table_key_ = std::move(key);
+    }
   }
-  report.table_mu_size = table_->width;
-  report.table_r_size = table_->height;
-  report.bands = table_->layers;
+  report.table_mu_size = table_->shape().width;
+  report.table_r_size = table_->shape().height;
+  report.bands = table_->shape().bands;
   report.wavelengths = static_cast<int>(colour.wavelengths_nm.size());
   return {};
 }
@@ -124,7 +143,7 @@ GlStateDeclaration GpuAtmosphere::uniform_upload_state() const {
 void GpuAtmosphere::bind() const {
   const auto unit = static_cast<GLuint>(options_.texture_unit);
   gl_.ActiveTexture(GL_TEXTURE0 + unit);
-  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, texture_.get());
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, table_ ? table_->texture() : 0);
   gl_.BindSampler(unit, sampler_.get());
   const auto binding = static_cast<GLuint>(options_.uniform_buffer_binding);
   gl_.BindBufferBase(GL_UNIFORM_BUFFER, binding, atmosphere_buffer_.get());

@@ -1,16 +1,26 @@
-// The GPU atmosphere: the transmittance table (built on the CPU, uploaded as a
-// GL_TEXTURE_2D_ARRAY) and the two uniform buffers the passes read (the
-// atmosphere block, rebuilt only when the atmosphere, its fog or the colour
-// change, and the view block, re-sent every draw), bound for the passes.
+// The GPU atmosphere: the transmittance table (built on the GPU from the
+// atmosphere block, gl/passes/transmittance_table_pass.h), the RGB mode's
+// colour weights, and the two uniform buffers the passes read (the atmosphere
+// block, re-sent when the atmosphere, its fog or the colour change, and the
+// view block, re-sent every draw), bound for the passes. Each is redone only
+// when what it is computed from changes: the table when its key
+// (transmittance_table_key: the radii, profiles and extinction at the
+// wavelengths, the size and the samples) does, the colour fit when its inputs
+// (sky_colour_fit_inputs: all but the GL fog modes) or the wavelengths do.
 #pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "atmosphere/params.h"
 #include "atmosphere/renderer.h"
 #include "gl/core/gl_api.h"
 #include "gl/core/gl_objects.h"
 #include "gl/core/gl_state.h"
+#include "gl/passes/colour_fit_pass.h"
+#include "gl/passes/transmittance_table_pass.h"
 #include "shader_types.h"
-#include "transmittance_table.h"
 
 namespace atmosphere::gl {
 
@@ -18,10 +28,11 @@ class GpuAtmosphere {
  public:
   GpuAtmosphere(const GlApi& gl, const RendererOptions& options);
 
-  // Brings the table and the atmosphere block up to date for `params` and
-  // `colour` (`changed`: either differs from the last call's), doing only what
-  // their change needs, and says what it did in `report`. The caller's GL state
-  // is restored (table upload and uniform upload, renderer.h).
+  // Brings the table, the colour weights and the atmosphere block up to date
+  // for `params` and `colour` (`changed`: either, or the quality, differs from
+  // the last call's), doing only what their change needs, and says what it did
+  // in `report`. The caller's GL state is restored (table builds and uniform
+  // upload, renderer.h).
   Status update(const AtmosphereParams& params, const ColourSettings& colour,
                 const QualitySettings& quality, bool changed, RenderReport& report);
 
@@ -32,19 +43,26 @@ class GpuAtmosphere {
   // their binding points; the caller has declared that state.
   void bind() const;
 
-  const TransmittanceTable* table() const { return table_; }
+  // The table as last built (null before the first update).
+  const TransmittanceTablePass* table() const { return table_ ? &*table_ : nullptr; }
+  // The RGB mode's colour fit on the GPU (null before its first fit).
+  const ColourFitPass* colour_fit() const { return colour_fit_ ? &*colour_fit_ : nullptr; }
   // The atmosphere block as last uploaded.
   const shader::AtmosphereUniforms& uniforms() const { return uniforms_; }
 
  private:
-  Status upload_table(const TransmittanceTable& table);
   GlStateDeclaration uniform_upload_state() const;
+  PassBindings bindings() const { return {options_.texture_unit, options_.uniform_buffer_binding}; }
 
   const GlApi& gl_;
   RendererOptions options_;
-  TransmittanceTableCache cache_;
-  const TransmittanceTable* table_ = nullptr;
-  GlName texture_;
+  std::optional<TransmittanceTablePass> table_;
+  std::vector<double> table_key_;  // what table_ holds (empty: nothing yet)
+  // The RGB mode's fitted weights and what they were fitted to
+  // (params_to_json of sky_colour_fit_inputs, then the wavelengths).
+  std::string fit_key_;
+  std::vector<glm::dvec3> fit_weights_;
+  std::optional<ColourFitPass> colour_fit_;  // the fit's GPU pass, made on the first fit
   GlName sampler_;
   GlName atmosphere_buffer_;
   shader::AtmosphereUniforms uniforms_{};

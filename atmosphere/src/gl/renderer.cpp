@@ -22,6 +22,7 @@
 #include "gl/passes/composite_pass.h"
 #include "gl/passes/sky_pass.h"
 #include "gl/passes/sky_view_pass.h"
+#include "gl/passes/transmittance_table_pass.h"
 #include "shader_uniforms.h"
 #include "sun_disk.h"
 #include "view_uniforms.h"
@@ -50,13 +51,12 @@ std::string RenderReport::summary() const {
   std::ostringstream s;
   s << "table: ";
   if (table_built) {
-    s << "rebuilt (" << table_mu_size << "x" << table_r_size << "x" << bands << ", "
-      << table_build_ms << " ms) and uploaded";
-  } else if (table_uploaded) {
-    s << "uploaded";
+    s << "rebuilt on the GPU (" << table_mu_size << "x" << table_r_size << "x" << bands << ", "
+      << (table_compute_shader ? "compute" : "fragment") << " shaders)";
   } else {
     s << "skipped (unchanged)";
   }
+  if (colour_fit_built) s << "; colour fit: rebuilt (" << colour_fit_ms << " ms)";
   s << "; program: " << (program_built ? "rebuilt" : "skipped");
   s << "; uniforms: " << (uniforms_uploaded ? "uploaded" : "skipped");
   s << "; sky pass: " << (drawn ? "drawn" : "not drawn");
@@ -341,7 +341,8 @@ struct SkyRenderer::Impl {
     const RenderReport previous = report;
     report = RenderReport{};
     report.table_build_ms = previous.table_build_ms;
-    report.table_upload_ms = previous.table_upload_ms;
+    report.table_compute_shader = previous.table_compute_shader;
+    report.colour_fit_ms = previous.colour_fit_ms;
     report.table_mu_size = previous.table_mu_size;
     report.table_r_size = previous.table_r_size;
     report.bands = previous.bands;
@@ -502,6 +503,9 @@ Result<SkyRenderer> SkyRenderer::create(const GlProcLoader& loader,
                              GL_MAX_UNIFORM_BUFFER_BINDINGS, "binding");
       !s) {
     return Error{s.message()};
+  }
+  if (Result<gl::TablePath> path = gl::choose_table_path(*api, options.table_build); !path) {
+    return Error{path.message()};
   }
   auto impl = std::make_unique<Impl>();
   impl->gl = *api;

@@ -29,6 +29,12 @@ Result<GlApi> GlApi::load(const GlProcLoader& loader, const char* who) {
   }
   ATMOSPHERE_GL_FUNCTIONS(ATMOSPHERE_GL_LOAD)
 #undef ATMOSPHERE_GL_LOAD
+  bool optional_loaded = true;
+#define ATMOSPHERE_GL_LOAD_OPTIONAL(type, name)          \
+  api.name = reinterpret_cast<type>(loader("gl" #name)); \
+  optional_loaded = optional_loaded && api.name != nullptr;
+  ATMOSPHERE_GL_OPTIONAL_FUNCTIONS(ATMOSPHERE_GL_LOAD_OPTIONAL)
+#undef ATMOSPHERE_GL_LOAD_OPTIONAL
 
   const auto* version = reinterpret_cast<const char*>(api.GetString(GL_VERSION));
   if (version == nullptr) {
@@ -50,6 +56,8 @@ Result<GlApi> GlApi::load(const GlProcLoader& loader, const char* who) {
                  std::to_string(api.major_version) + "." + std::to_string(api.minor_version) +
                  " (\"" + api.version_string + "\", renderer \"" + api.renderer_string + "\")"};
   }
+  api.compute_shaders = optional_loaded && (api.major_version > 4 ||
+                                            (api.major_version == 4 && api.minor_version >= 3));
   GLint mask = 0;
   api.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
   api.core_profile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;

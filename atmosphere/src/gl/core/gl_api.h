@@ -110,18 +110,31 @@ typedef void(APIENTRYP GlDrawArraysProc)(GLenum mode, GLint first, GLsizei count
   X(PFNGLDEPTHMASKPROC, DepthMask)                             \
   X(PFNGLSAMPLERPARAMETERFPROC, SamplerParameterf)             \
   X(PFNGLTEXSUBIMAGE3DPROC, TexSubImage3D)                     \
-  X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, FramebufferTextureLayer)
+  X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, FramebufferTextureLayer) \
+  X(PFNGLGETTEXIMAGEPROC, GetTexImage)
+
+// Entry points beyond OpenGL 3.3, loaded where the loader has them (null
+// otherwise): compute shaders and image stores (OpenGL 4.3), for the GPU
+// table builds' compute path (GlApi::compute_shaders says whether it can run).
+#define ATMOSPHERE_GL_OPTIONAL_FUNCTIONS(X)    \
+  X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute) \
+  X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)     \
+  X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture)
 
 // One renderer's table of GL entry points. Function pointers are valid for the
 // context (or share group) that was current when the table was loaded.
 struct GlApi {
 #define ATMOSPHERE_GL_MEMBER(type, name) type name = nullptr;
   ATMOSPHERE_GL_FUNCTIONS(ATMOSPHERE_GL_MEMBER)
+  ATMOSPHERE_GL_OPTIONAL_FUNCTIONS(ATMOSPHERE_GL_MEMBER)
 #undef ATMOSPHERE_GL_MEMBER
 
   int major_version = 0;
   int minor_version = 0;
   bool core_profile = false;
+  // Whether the context runs compute shaders with image stores: OpenGL 4.3 or
+  // newer, and the loader provides ATMOSPHERE_GL_OPTIONAL_FUNCTIONS.
+  bool compute_shaders = false;
   std::string version_string;
   std::string renderer_string;
 

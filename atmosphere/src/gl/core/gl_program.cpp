@@ -127,6 +127,7 @@ Result<AssembledShader> assemble_shader(const ShaderSource& source) {
 Result<GLuint> compile_shader(const GlApi& gl, GLenum stage, const AssembledShader& shader) {
   const char* stage_name = stage == GL_VERTEX_SHADER     ? "vertex"
                            : stage == GL_FRAGMENT_SHADER ? "fragment"
+                           : stage == GL_COMPUTE_SHADER  ? "compute"
                                                          : "other";
   GLuint id = gl.CreateShader(stage);
   if (id == 0) {
@@ -151,6 +152,47 @@ Result<GLuint> compile_shader(const GlApi& gl, GLenum stage, const AssembledShad
   return id;
 }
 
+namespace {
+
+// Links `program` (its shaders attached); on failure deletes it and returns the
+// log, naming `program_name` and its `shaders`.
+Status link_program(const GlApi& gl, GLuint program, const std::string& program_name,
+                    const std::string& shaders) {
+  gl.LinkProgram(program);
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok == GL_TRUE) return {};
+  GLint log_length = 0;
+  gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &log_length);
+  std::string log(static_cast<size_t>(log_length > 0 ? log_length : 1), '\0');
+  gl.GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  gl.DeleteProgram(program);
+  return Error{"atmosphere: failed to link program " + program_name + " (" + shaders + "):\n" +
+               trim_right(log)};
+}
+
+}  // namespace
+
+Result<GLuint> build_compute_program(const GlApi& gl, const std::string& program_name,
+                                     const ShaderSource& compute) {
+  if (!gl.compute_shaders) {
+    return Error{"atmosphere: program " + program_name +
+                 " needs compute shaders (OpenGL 4.3), which this context lacks (\"" +
+                 gl.version_string + "\")"};
+  }
+  Result<AssembledShader> text = assemble_shader(compute);
+  if (!text) return Error{text.message()};
+  Result<GLuint> cs = compile_shader(gl, GL_COMPUTE_SHADER, *text);
+  if (!cs) return Error{cs.message()};
+  GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, *cs);
+  const Status linked = link_program(gl, program, program_name, compute.name);
+  if (linked) gl.DetachShader(program, *cs);
+  gl.DeleteShader(*cs);
+  if (!linked) return Error{linked.message()};
+  return program;
+}
+
 Result<GLuint> build_program(const GlApi& gl, const std::string& program_name,
                              const ShaderSource& vertex, const ShaderSource& fragment) {
   Result<AssembledShader> vs_text = assemble_shader(vertex);
@@ -167,22 +209,15 @@ Result<GLuint> build_program(const GlApi& gl, const std::string& program_name,
   GLuint program = gl.CreateProgram();
   gl.AttachShader(program, *vs);
   gl.AttachShader(program, *fs);
-  gl.LinkProgram(program);
-  gl.DetachShader(program, *vs);
-  gl.DetachShader(program, *fs);
+  const Status linked =
+      link_program(gl, program, program_name, vertex.name + " + " + fragment.name);
+  if (linked) {
+    gl.DetachShader(program, *vs);
+    gl.DetachShader(program, *fs);
+  }
   gl.DeleteShader(*vs);
   gl.DeleteShader(*fs);
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint log_length = 0;
-    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &log_length);
-    std::string log(static_cast<size_t>(log_length > 0 ? log_length : 1), '\0');
-    gl.GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    gl.DeleteProgram(program);
-    return Error{"atmosphere: failed to link program " + program_name + " (" + vertex.name + " + " +
-                 fragment.name + "):\n" + trim_right(log)};
-  }
+  if (!linked) return Error{linked.message()};
   return program;
 }
 

@@ -45,4 +45,9 @@ Result<GLuint> compile_shader(const GlApi& gl, GLenum stage, const AssembledShad
 Result<GLuint> build_program(const GlApi& gl, const std::string& program_name,
                              const ShaderSource& vertex, const ShaderSource& fragment);
 
+// Compiles and links a compute program (the context must have
+// GlApi::compute_shaders; an error says so otherwise), with errors as above.
+Result<GLuint> build_compute_program(const GlApi& gl, const std::string& program_name,
+                                     const ShaderSource& compute);
+
 }  // namespace atmosphere::gl

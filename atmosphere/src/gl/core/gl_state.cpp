@@ -47,6 +47,19 @@ GlStateScope::GlStateScope(const GlApi& gl, GlStateDeclaration declaration)
       gl.GetIntegerv(kUnpackParameters[i], &unpack_[i]);
     }
   }
+  if (d.pack) {
+    gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pixel_pack_buffer_);
+    for (size_t i = 0; i < kPackParameters.size(); ++i) {
+      gl.GetIntegerv(kPackParameters[i], &pack_[i]);
+    }
+  }
+  if (d.image_unit >= 0) {
+    const auto unit = static_cast<GLuint>(d.image_unit);
+    const GLenum names[] = {GL_IMAGE_BINDING_NAME,    GL_IMAGE_BINDING_LEVEL,
+                            GL_IMAGE_BINDING_LAYERED, GL_IMAGE_BINDING_LAYER,
+                            GL_IMAGE_BINDING_ACCESS,  GL_IMAGE_BINDING_FORMAT};
+    for (size_t i = 0; i < image_.size(); ++i) gl.GetIntegeri_v(names[i], unit, &image_[i]);
+  }
   if (d.raster) {
     gl.GetBooleanv(GL_COLOR_WRITEMASK, colour_mask_.data());
     // Core profiles keep one polygon mode for both faces; the query returns two
@@ -112,6 +125,17 @@ GlStateScope::~GlStateScope() {
       gl.PixelStorei(kUnpackParameters[i], unpack_[i]);
     }
   }
+  if (d.pack) {
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, static_cast<GLuint>(pixel_pack_buffer_));
+    for (size_t i = 0; i < kPackParameters.size(); ++i) {
+      gl.PixelStorei(kPackParameters[i], pack_[i]);
+    }
+  }
+  if (d.image_unit >= 0) {
+    gl.BindImageTexture(static_cast<GLuint>(d.image_unit), static_cast<GLuint>(image_[0]),
+                        image_[1], static_cast<GLboolean>(image_[2] != 0), image_[3],
+                        static_cast<GLenum>(image_[4]), static_cast<GLenum>(image_[5]));
+  }
   if (d.raster) {
     gl.ColorMask(colour_mask_[0], colour_mask_[1], colour_mask_[2], colour_mask_[3]);
     gl.PolygonMode(GL_FRONT_AND_BACK, static_cast<GLenum>(polygon_mode_[0]));
@@ -144,6 +168,14 @@ void set_default_unpack_state(const GlApi& gl) {
   gl.PixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
   gl.PixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
   gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+}
+
+void set_default_pack_state(const GlApi& gl) {
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+  gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
+  gl.PixelStorei(GL_PACK_SKIP_PIXELS, 0);
 }
 
 void set_plain_raster_state(const GlApi& gl) {

@@ -22,6 +22,10 @@ inline constexpr std::array<GLenum, 8> kUnpackParameters = {
     GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,  GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_ROWS,
     GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_IMAGES, GL_UNPACK_SWAP_BYTES,   GL_UNPACK_LSB_FIRST};
 
+// The pixel-pack parameters set for readbacks.
+inline constexpr std::array<GLenum, 4> kPackParameters = {GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH,
+                                                          GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS};
+
 // What a pass changes.
 struct GlStateDeclaration {
   bool program = false;       // the current program
@@ -36,6 +40,11 @@ struct GlStateDeclaration {
   int uniform_binding_first = 0;
   int uniform_binding_count = 0;
   bool unpack = false;  // kUnpackParameters and GL_PIXEL_UNPACK_BUFFER
+  bool pack =
+      false;  // GL_PACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS, GL_PIXEL_PACK_BUFFER
+  // An image unit (>= 0; the context must have GlApi::compute_shaders) whose
+  // binding it changes (texture, level, layered, layer, access, format).
+  int image_unit = -1;
   bool raster = false;  // kRasterCapabilities, the colour write mask, the polygon mode
   bool depth = false;   // glDepthFunc and glDepthMask
   bool blend = false;   // glBlendFuncSeparate and glBlendEquationSeparate
@@ -74,6 +83,10 @@ class GlStateScope {
   std::vector<UniformBinding> uniform_bindings_;
   GLint pixel_unpack_buffer_ = 0;
   std::array<GLint, kUnpackParameters.size()> unpack_{};
+  GLint pixel_pack_buffer_ = 0;
+  std::array<GLint, kPackParameters.size()> pack_{};
+  // name, level, layered, layer, access, format
+  std::array<GLint, 6> image_{};
   std::array<GLboolean, 4> colour_mask_{};
   std::array<GLint, 2> polygon_mode_{};
   std::array<GLboolean, kRasterCapabilities.size()> enables_{};
@@ -85,6 +98,10 @@ class GlStateScope {
 // Puts the unpack parameters in the default state for tightly packed uploads
 // from client memory (and unbinds any pixel-unpack buffer).
 void set_default_unpack_state(const GlApi& gl);
+
+// Puts the pack parameters in the default state for tightly packed readbacks
+// into client memory (and unbinds any pixel-pack buffer).
+void set_default_pack_state(const GlApi& gl);
 
 // Disables kRasterCapabilities and sets a full colour mask and filled polygons:
 // the state in which a pass writes exactly the values its shader outputs.

@@ -25,32 +25,32 @@ Status bind_block(const GlApi& gl, GLuint program, const std::string& program_na
 
 }  // namespace
 
-Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
-                                         const PassVariant& variant, const PassBindings& bindings,
-                                         const std::vector<std::pair<std::string, int>>& samplers) {
-  const std::vector<std::string> defines = {
-      "ATMOSPHERE_BANDS " + std::to_string(variant.bands),
-      std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false"),
-      std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") +
-          (variant.aerial_perspective ? "true" : "false"),
-      std::string("ATMOSPHERE_AERIAL_VOLUME ") + (variant.aerial_volume ? "true" : "false"),
-      std::string("ATMOSPHERE_SKY_VIEW_TABLE ") + (variant.sky_view_table ? "true" : "false"),
-      "ATMOSPHERE_CAMERA_MODEL " + std::to_string(variant.camera_model),
-      "ATMOSPHERE_OUTPUT_MODE " + std::to_string(variant.output_mode)};
-  Result<ShaderSource> vertex = embedded_shader("fullscreen.vert.glsl", defines);
-  if (!vertex) return Error{vertex.message()};
-  Result<ShaderSource> fragment = embedded_shader(fragment_name, defines);
-  if (!fragment) return Error{fragment.message()};
-  Result<GLuint> built = build_program(gl, fragment_name, *vertex, *fragment);
-  if (!built) return Error{built.message()};
-  GlName program = adopt_program(gl, *built);
+std::vector<std::string> variant_defines(const PassVariant& variant) {
+  return {"ATMOSPHERE_BANDS " + std::to_string(variant.bands),
+          std::string("ATMOSPHERE_FOG_MEDIUM ") + (variant.fog_medium ? "true" : "false"),
+          std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") +
+              (variant.aerial_perspective ? "true" : "false"),
+          std::string("ATMOSPHERE_AERIAL_VOLUME ") + (variant.aerial_volume ? "true" : "false"),
+          std::string("ATMOSPHERE_SKY_VIEW_TABLE ") + (variant.sky_view_table ? "true" : "false"),
+          "ATMOSPHERE_CAMERA_MODEL " + std::to_string(variant.camera_model),
+          "ATMOSPHERE_OUTPUT_MODE " + std::to_string(variant.output_mode)};
+}
+
+namespace {
+
+// Binds the program's uniform blocks to the renderer's binding points (their
+// sizes checked) and its sampler (or image) uniforms to their units.
+Result<GlName> finish_program(const GlApi& gl, GLuint built, const std::string& name,
+                              const PassBindings& bindings,
+                              const std::vector<std::pair<std::string, int>>& samplers) {
+  GlName program = adopt_program(gl, built);
   const auto binding = static_cast<GLuint>(bindings.uniform_binding);
-  if (Status s = bind_block(gl, program.get(), fragment_name, "AtmosphereBlock", binding,
+  if (Status s = bind_block(gl, program.get(), name, "AtmosphereBlock", binding,
                             sizeof(shader::AtmosphereUniforms));
       !s) {
     return Error{s.message()};
   }
-  if (Status s = bind_block(gl, program.get(), fragment_name, "ViewBlock", binding + 1,
+  if (Status s = bind_block(gl, program.get(), name, "ViewBlock", binding + 1,
                             sizeof(shader::ViewParameters));
       !s) {
     return Error{s.message()};
@@ -59,10 +59,44 @@ Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fra
   current_program.program = true;
   GlStateScope scope(gl, current_program);
   gl.UseProgram(program.get());
-  for (const auto& [name, unit] : samplers) {
-    gl.Uniform1i(gl.GetUniformLocation(program.get(), name.c_str()), unit);
+  for (const auto& [uniform, unit] : samplers) {
+    gl.Uniform1i(gl.GetUniformLocation(program.get(), uniform.c_str()), unit);
   }
   return program;
+}
+
+}  // namespace
+
+Result<GlName> build_pass_program(const GlApi& gl, const std::string& vertex_name,
+                                  const std::string& fragment_name,
+                                  const std::vector<std::string>& defines,
+                                  const PassBindings& bindings,
+                                  const std::vector<std::pair<std::string, int>>& samplers) {
+  Result<ShaderSource> vertex = embedded_shader(vertex_name, defines);
+  if (!vertex) return Error{vertex.message()};
+  Result<ShaderSource> fragment = embedded_shader(fragment_name, defines);
+  if (!fragment) return Error{fragment.message()};
+  Result<GLuint> built = build_program(gl, fragment_name, *vertex, *fragment);
+  if (!built) return Error{built.message()};
+  return finish_program(gl, *built, fragment_name, bindings, samplers);
+}
+
+Result<GlName> build_compute_pass_program(const GlApi& gl, const std::string& compute_name,
+                                          const std::vector<std::string>& defines,
+                                          const PassBindings& bindings,
+                                          const std::vector<std::pair<std::string, int>>& units) {
+  Result<ShaderSource> compute = embedded_shader(compute_name, defines);
+  if (!compute) return Error{compute.message()};
+  Result<GLuint> built = build_compute_program(gl, compute_name, *compute);
+  if (!built) return Error{built.message()};
+  return finish_program(gl, *built, compute_name, bindings, units);
+}
+
+Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
+                                         const PassVariant& variant, const PassBindings& bindings,
+                                         const std::vector<std::pair<std::string, int>>& samplers) {
+  return build_pass_program(gl, "fullscreen.vert.glsl", fragment_name, variant_defines(variant),
+                            bindings, samplers);
 }
 
 GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vector<int> units,

@@ -47,6 +47,26 @@ struct PassVariant {
   bool operator!=(const PassVariant& o) const { return !(*this == o); }
 };
 
+// The variant's defines, "NAME VALUE" (as ShaderSource::defines takes them).
+std::vector<std::string> variant_defines(const PassVariant& variant);
+
+// Builds the program of the embedded shaders `vertex_name` and `fragment_name`
+// with `defines`, its uniform blocks bound to the renderer's binding points
+// (their sizes checked as below) and its sampler uniforms `samplers` set to
+// their units.
+Result<GlName> build_pass_program(const GlApi& gl, const std::string& vertex_name,
+                                  const std::string& fragment_name,
+                                  const std::vector<std::string>& defines,
+                                  const PassBindings& bindings,
+                                  const std::vector<std::pair<std::string, int>>& samplers);
+
+// The same for the compute shader `compute_name` (the context must have
+// GlApi::compute_shaders); `units` sets sampler or image uniforms.
+Result<GlName> build_compute_pass_program(const GlApi& gl, const std::string& compute_name,
+                                          const std::vector<std::string>& defines,
+                                          const PassBindings& bindings,
+                                          const std::vector<std::pair<std::string, int>>& units);
+
 // Builds the program of `fragment_name` (an embedded shader) for `variant`;
 // `samplers` names its sampler uniforms and the units they read. An error carries the
 // compiler's log, or names a uniform block whose size differs from its C++
