@@ -9,11 +9,16 @@
 // define (they are built per set of media), so that an absent medium's density
 // profiles (an exponential and a tent per march node: llvmpipe evaluates both
 // sides of the profile's type test) and phase function are compiled out. On the
-// CPU always true: an absent medium's coefficients are zero, so the results
-// are the same.
-#ifdef ATMOSPHERE_CPP
+// CPU, and in the passes that run once per atmosphere change (the table
+// builds), true where not defined: an absent medium's coefficients are zero,
+// so the results are the same.
+#ifndef ATMOSPHERE_RAYLEIGH
 #define ATMOSPHERE_RAYLEIGH true
+#endif
+#ifndef ATMOSPHERE_MIE
 #define ATMOSPHERE_MIE true
+#endif
+#ifndef ATMOSPHERE_OZONE
 #define ATMOSPHERE_OZONE true
 #endif
 
