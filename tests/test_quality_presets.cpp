@@ -63,9 +63,14 @@ TEST(QualityText, RoundTripsEveryKnob) {
 }
 
 TEST(QualityText, AMethodsKnobsAreWrittenOnlyWhenItIsOn) {
-  RenderQuality q;
-  q.settings.sky_view_width = 99;  // the march does not use it
-  EXPECT_EQ(atmosphere::to_string(q), atmosphere::to_string(RenderQuality{}));
+  RenderQuality marched;
+  marched.settings.sky = atmosphere::SkyMethod::kMarch;
+  marched.settings.aerial = atmosphere::AerialMethod::kMarch;
+  RenderQuality q = marched;
+  q.settings.sky_view_width = 99;      // the sky's march does not use it
+  q.settings.aerial_volume_depth = 7;  // nor the composite's
+  EXPECT_EQ(atmosphere::to_string(q), atmosphere::to_string(marched));
+  EXPECT_NE(atmosphere::to_string(q), atmosphere::to_string(RenderQuality{}));
 }
 
 TEST(QualityText, MissingKeysKeepTheDefaultsInAnyOrder) {

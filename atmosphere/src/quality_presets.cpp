@@ -241,7 +241,7 @@ struct Preset {
 };
 constexpr Preset kPresets[] = {
     {"fast",
-     "colour=rgb view=16 sky=table96x64/16 transmittance=256x128/250 "
+     "colour=rgb view=16 sky=table96x64/16 transmittance=128x64/64 "
      "aerial=volume16x16x16/8"},
     {"default", nullptr},
     {"high",

@@ -308,17 +308,17 @@ std::vector<SuiteView> bench_suite(SuiteSize size) {
 atmosphere::AtmosphereParams bench_sky_atmosphere() { return atmosphere::earth_preset(); }
 
 atmosphere::AtmosphereParams bench_scene_atmosphere() {
-  // presets/fog/height-fog.json, here so that the tool needs no files.
-  constexpr const char* kHeightFog = R"({
-    "mode": "medium",
-    "extinction_per_m": 0.002,
-    "albedo": 0.9,
-    "phase": {"model": "henyey-greenstein", "g": 0.6},
-    "density": {"type": "exponential", "scale_height_m": 100},
-    "ambient_radiance": {"at_nm": 550, "value": 0.02, "angstrom_exponent": 4}
+  // presets/fog/exp2.json, here so that the tool needs no files: an engine's
+  // fog over the aerial perspective. Not a fog medium: the composite marches
+  // those per pixel (renderer.cpp, uses_aerial_volume), whatever the quality.
+  constexpr const char* kExp2Fog = R"({
+    "mode": "exp2",
+    "density_per_m": 0.0008,
+    "colour": [3000, 3000, 3000],
+    "distance": "radial"
   })";
   atmosphere::AtmosphereParams params = atmosphere::earth_preset();
-  params.fog = atmosphere::fog_from_json(kHeightFog, "bench height fog").value();
+  params.fog = atmosphere::fog_from_json(kExp2Fog, "bench exp2 fog").value();
   return params;
 }
 
@@ -327,7 +327,7 @@ atmosphere::AtmosphereParams bench_scene_atmosphere() {
 namespace {
 
 // Bump when the cached images' meaning changes.
-constexpr const char* kCacheVersion = "atmosphere-bench-reference-1";
+constexpr const char* kCacheVersion = "atmosphere-bench-reference-2";
 
 std::string cache_key(const atmosphere::AtmosphereParams& params,
                       const atmosphere::ReferenceOptions& options, const SuiteView& v) {

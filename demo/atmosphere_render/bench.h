@@ -1,7 +1,7 @@
 // `atmosphere-render bench`: the sweep over the quality knobs and what it
 // measures for each configuration, on the GL backend (OSMesa):
 //  - cost: the demo scene as an engine draws a frame (demo_frame.h: geometry,
-//    the sky, then the aerial perspective over a height fog) at 1280x720, with
+//    the sky, then the aerial perspective under OpenGL exp2 fog) at 1280x720, with
 //    the camera's yaw and the sun's elevation nudged every frame so that the
 //    renderer's own change detection rebuilds every per-frame table (the
 //    sky-view table, the aerial-perspective volume); the median frame time,
@@ -12,7 +12,7 @@
 //  - error: against the double-precision reference (48 wavelengths), over a
 //    fixed suite of small views, computed once per run: the sky (fisheye and
 //    equirect, the earth preset, sun -4 to 90 degrees, camera from the ground
-//    to 100 km) and the demo scene (perspective, earth with the same height
+//    to 100 km) and the demo scene (perspective, earth with the same exp2
 //    fog). Each statistic is the worst over the suite's views.
 // The configurations are a table built from RenderQuality values (the library's
 // knobs, quality_presets.h): the default, the presets, and one knob at a time
@@ -59,7 +59,7 @@ struct SuiteView {
 std::vector<SuiteView> bench_suite(SuiteSize size);
 
 // The atmospheres: the sky views' (the earth preset) and the timed frame's and
-// the scene views' (earth with a height fog: presets/fog/height-fog.json).
+// the scene views' (earth with OpenGL exp2 fog: presets/fog/exp2.json).
 atmosphere::AtmosphereParams bench_sky_atmosphere();
 atmosphere::AtmosphereParams bench_scene_atmosphere();
 

@@ -141,7 +141,7 @@ std::string bench_markdown(const BenchResult& result, const std::string& frame_s
   }
   std::ostringstream md;
   md << "Measured by `atmosphere-render bench` (" << suite << " suite) on " << result.gl_description
-     << ". Cost: the demo scene (sky, aerial perspective and a height fog) at " << frame_size
+     << ". Cost: the demo scene (sky, aerial perspective and OpenGL exp2 fog) at " << frame_size
      << ", every per-frame table rebuilt every frame, median frame time (glFinish) as a ratio "
         "to an empty full-screen pass timed just before it (`ratio`); `tables ms` is the "
         "per-frame table builds inside it. Error: against the double-precision reference (48 "

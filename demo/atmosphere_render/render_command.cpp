@@ -470,7 +470,7 @@ Command add_render_command(CLI::App& parent) {
                   "Quality preset: " + join(atmosphere::quality_preset_names()) +
                       " (the tables, view samples and colour, from the measured table of "
                       "`atmosphere-render bench`), or a configuration as bench names it, "
-                      "e.g. \"colour=rgb view=16 sky=table96x64/16 transmittance=256x128/250 "
+                      "e.g. \"colour=rgb view=16 sky=table96x64/16 transmittance=128x64/64 "
                       "aerial=volume16x16x16/8\"")
       ->group(quality_group);
   app->add_option("--error-budget", args->error_budget,

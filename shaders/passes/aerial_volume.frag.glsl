@@ -21,7 +21,15 @@ void main() {
   inscatter = vec4(0.0f);
   transmittance = vec4(1.0f);
   if (!is_view_direction_affine(ATMOSPHERE_CAMERA_MODEL) && !get_view_direction(pixel, direction)) {
-    return;
+    // A texel outside a fisheye's circle takes the ray of the circle's edge
+    // in its direction: the pixels at the rim interpolate toward their own
+    // horizon, not toward empty texels (which made them up to 20 % too dark).
+    vec2 centre = 0.5f * u_view.image.xy;
+    vec2 offset = pixel - centre;
+    float radius = 0.5f * min(u_view.image.x, u_view.image.y);
+    if (!get_view_direction(centre + offset * (radius * 0.9999f / length(offset)), direction)) {
+      return;
+    }
   }
   ViewRay ray;
   get_camera_view_ray(direction, ray);

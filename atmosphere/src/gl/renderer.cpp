@@ -90,7 +90,7 @@ namespace {
 //    0.4 % from the ground, 1.4 % from 1 km, 2.0 % from 10 km, 1.1 % from 30 km;
 //    below the horizon 7-25 %.
 constexpr double kSkyViewMaxAltitudeFraction = 2.0 / 3.0;
-constexpr double kSkyViewSunMargin_rad = 0.5 * 3.14159265358979323846 / 180.0;
+constexpr double kSkyViewSunMargin_rad = radians(0.5);
 
 Status check_colour(const ColourSettings& colour) {
   const auto& w = colour.wavelengths_nm;
