@@ -50,11 +50,11 @@ Change colour(ColourSettings c) {
 Change view_samples(int n) {
   return [n](RenderQuality& q) { q.view_samples = n; };
 }
-Change sky_table_on() {
-  return [](RenderQuality& q) { q.settings.sky = atmosphere::SkyMethod::kSkyViewTable; };
+Change sky_method(atmosphere::SkyMethod method) {
+  return [method](RenderQuality& q) { q.settings.sky = method; };
 }
-Change aerial_volume_on() {
-  return [](RenderQuality& q) { q.settings.aerial = atmosphere::AerialMethod::kVolume; };
+Change aerial_method(atmosphere::AerialMethod method) {
+  return [method](RenderQuality& q) { q.settings.aerial = method; };
 }
 Change sky_view_size(int w, int h) {
   return [w, h](RenderQuality& q) {
@@ -87,17 +87,23 @@ Change transmittance_samples(int n) {
   return [n](RenderQuality& q) { q.settings.transmittance_samples = n; };
 }
 
-// The default's own path: the sky and the aerial perspective marched per pixel
-// (unless the defaults turn the tables on). The march's knobs, and each table
-// turned on alone. Few values: a march costs seconds per frame on llvmpipe.
+// Around the library's defaults (the sky-view table and the volume): the colour,
+// the view samples, and each path marched instead, alone and both (the time
+// the tables save). Few values: a march costs seconds per frame on llvmpipe.
 std::vector<Axis> axes_around_default() {
+  const Change sky_march = sky_method(atmosphere::SkyMethod::kMarch);
+  const Change aerial_march = aerial_method(atmosphere::AerialMethod::kMarch);
   return {
       {"colour",
        {colour(ColourSettings::rgb()), colour(ColourSettings::spectral(16)),
         colour(ColourSettings::spectral(48))}},
       {"view samples", {view_samples(16), view_samples(48), view_samples(64)}},
-      {"sky", {sky_table_on()}},
-      {"aerial", {aerial_volume_on()}},
+      {"sky", {sky_march}},
+      {"aerial", {aerial_march}},
+      {"both marched", {[=](RenderQuality& q) {
+         sky_march(q);
+         aerial_march(q);
+       }}},
   };
 }
 
@@ -190,8 +196,8 @@ std::vector<BenchConfig> bench_configs(bool quick) {
       }
     }
     RenderQuality fast = base;
-    sky_table_on()(fast);
-    aerial_volume_on()(fast);
+    sky_method(atmosphere::SkyMethod::kSkyViewTable)(fast);
+    aerial_method(atmosphere::AerialMethod::kVolume)(fast);
     qualities.push_back(fast);
     for (const Axis& axis : axes_around_fast_paths()) {
       for (const Change& change : axis.values) {
