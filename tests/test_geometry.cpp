@@ -102,6 +102,57 @@ TEST(Geometry, RadiusAndMuAlongARay) {
               glm::dot(glm::normalize(x), glm::dvec3(std::sqrt(1 - mu * mu), 0, mu)), 1e-12);
 }
 
+// The planet's shadow along a line against its definition at every point: a
+// point is in it where its ray toward the sun meets the ground. Lines through
+// the atmosphere in many directions, from inside and from above it, suns from
+// 10 degrees above to 20 below the horizon; points 500 m apart over 4000 km,
+// those within 1 m of a boundary left out (either answer is right there).
+TEST(Geometry, PlanetShadowMatchesTheShadowRayTest) {
+  int compared = 0, shadowed = 0;
+  for (double altitude : {0.0, 9e3, 100e3}) {
+    const glm::dvec3 origin(0, 0, kBottom + altitude);
+    for (double sun_elevation : {10.0, -3.0, -20.0}) {
+      const double se = sun_elevation * 3.14159265358979 / 180.0;
+      const glm::dvec3 sun(std::cos(se), 0.0, std::sin(se));
+      for (double elevation : {-40.0, -5.0, 0.0, 2.0, 30.0, 89.0}) {
+        for (double azimuth : {0.0, 1.0, 2.5, 3.14159265358979}) {
+          const double e = elevation * 3.14159265358979 / 180.0;
+          const glm::dvec3 dir(std::cos(e) * std::cos(azimuth), std::cos(e) * std::sin(azimuth),
+                               std::sin(e));
+          const auto shadow = intersect_planet_shadow(origin, dir, sun, kBottom);
+          for (double t = 0.0; t < 4000e3; t += 500.0) {
+            const glm::dvec3 x = origin + t * dir;
+            const double r = glm::length(x);
+            if (r < kBottom) break;  // a view ray ends at the ground
+            const bool expected = ray_meets_ground(r, glm::dot(x, sun) / r, kBottom);
+            if (shadow && (std::abs(t - shadow->near_m) < 1.0 || std::abs(t - shadow->far_m) < 1.0))
+              continue;
+            const bool inside = shadow && t > shadow->near_m && t < shadow->far_m;
+            ASSERT_EQ(inside, expected) << altitude << " " << sun_elevation << " " << elevation
+                                        << " " << azimuth << " t " << t;
+            ++compared;
+            shadowed += inside ? 1 : 0;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(shadowed, 1000);
+  EXPECT_GT(compared - shadowed, 1000);
+  // Along the axis (the anti-solar direction from the night side): the whole
+  // line is inside the cylinder, and behind the terminator from t = 0 on.
+  const auto axis =
+      intersect_planet_shadow({0, 0, -(kBottom + 1e3)}, {0, 0, -1}, {0, 0, 1}, kBottom);
+  ASSERT_TRUE(axis.has_value());
+  EXPECT_NEAR(axis->near_m, -(kBottom + 1e3), 1e-6);
+  EXPECT_TRUE(std::isinf(axis->far_m));
+  // Up toward the sun from the day side: only the line's far side behind the
+  // planet (t < 0) is in its shadow.
+  const auto day = intersect_planet_shadow({0, 0, kBottom + 1e3}, {0, 0, 1}, {0, 0, 1}, kBottom);
+  ASSERT_TRUE(day.has_value());
+  EXPECT_NEAR(day->far_m, -(kBottom + 1e3), 1e-6);
+}
+
 TEST(Geometry, SafeHelpers) {
   EXPECT_EQ(safe_sqrt(-1e-30), 0.0);
   EXPECT_EQ(clamp_cosine(1.0000001), 1.0);

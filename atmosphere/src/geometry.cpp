@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 
 namespace atmosphere {
 
@@ -68,6 +69,40 @@ double radius_at(double r, double mu, double t) {
 double mu_at(double r, double mu, double t) {
   const double rt = radius_at(r, mu, t);
   return rt > 0.0 ? clamp_cosine((r * mu + t) / rt) : 1.0;
+}
+
+std::optional<Interval> intersect_planet_shadow(const glm::dvec3& origin, const glm::dvec3& dir,
+                                                const glm::dvec3& sun, double bottom_radius_m) {
+  // Seen along the sun, the cylinder is the planet's disk: the line's projection
+  // onto the plane normal to the sun, o_perp + t d_perp, meets the circle of
+  // radius R where |o_perp + t d_perp| = R, the 2D form of intersect_sphere's
+  // roots in the projected length tau = t |d_perp|.
+  const glm::dvec3 o_perp = origin - glm::dot(origin, sun) * sun;
+  const glm::dvec3 d_perp = dir - glm::dot(dir, sun) * sun;
+  const double speed = glm::length(d_perp);  // dtau/dt = sin(angle between dir and sun)
+  const double inf = std::numeric_limits<double>::infinity();
+  Interval inside{-inf, inf};  // a line parallel to the axis stays at its distance from it
+  if (speed > 0.0) {
+    const glm::dvec3 e = d_perp / speed;
+    const auto hit = roots(glm::dot(o_perp, e), glm::length(glm::cross(o_perp, e)),
+                           glm::length(o_perp), bottom_radius_m);
+    if (!hit) return std::nullopt;
+    inside = {hit->near_m / speed, hit->far_m / speed};
+  } else if (glm::length(o_perp) >= bottom_radius_m) {
+    return std::nullopt;
+  }
+  // Behind the terminator plane: x . sun = origin . sun + t nu < 0.
+  const double nu = glm::dot(dir, sun);
+  const double o_s = glm::dot(origin, sun);
+  if (nu > 0.0) {
+    inside.far_m = std::min(inside.far_m, -o_s / nu);
+  } else if (nu < 0.0) {
+    inside.near_m = std::max(inside.near_m, -o_s / nu);
+  } else if (o_s >= 0.0) {
+    return std::nullopt;
+  }
+  if (!(inside.far_m > inside.near_m)) return std::nullopt;
+  return inside;
 }
 
 std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin, const glm::dvec3& dir,

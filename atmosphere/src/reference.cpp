@@ -147,7 +147,8 @@ FogWindow fog_window(const AtmosphereParams& params, const glm::dvec3& position,
 }
 
 // A part of a view ray, [start_m, end_m] from the camera, inside or outside the
-// fog window: the density is smooth on each part.
+// fog window and inside or outside the planet's shadow: the integrand is smooth
+// on each part.
 struct ViewPiece {
   double start_m;
   double end_m;
@@ -181,9 +182,24 @@ RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
     result.meets_ground = segment->meets_ground && !(max_distance_m < segment->end_m);
     const FogWindow window =
         fog_window(params, position, dir, *segment, end, options.view_samples, counters);
-    std::array<ViewPiece, 3> pieces{};
+    // The sunlight switches off where the ray enters the planet's shadow and on
+    // where it leaves it: a step in the integrand (by the grazing shadow ray's
+    // transmittance, e^-3 of the sun's at 680 nm) that the nodes must not
+    // straddle. A piece straddling it erred by up to 4% at the default 256 nodes
+    // (from 9 km, sun -3 deg, looking away from it along the horizon, against 4x
+    // the nodes); split there, the pieces converge at second order again.
+    const auto shadow = intersect_planet_shadow(position, dir, sun, params.bottom_radius_m);
+    std::array<ViewPiece, 5> pieces{};  // up to 3 of the fog, each cut (2) adds one
     size_t piece_count = 0;
     const auto add_piece = [&](double from, double to, bool fog) {
+      if (shadow) {
+        for (const double cut : {shadow->near_m, shadow->far_m}) {
+          if (cut > from && cut < to) {
+            pieces[piece_count++] = {from, cut, fog};
+            from = cut;
+          }
+        }
+      }
       if (to > from) pieces[piece_count++] = {from, to, fog};
     };
     if (window.end_m > window.begin_m) {
@@ -203,7 +219,10 @@ RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
     for (size_t p = 0; p < piece_count; ++p) {
       const ViewPiece& piece = pieces[p];
       // Each piece gets the full node count: a fog a few hundred metres deep on a
-      // ray hundreds of kilometres long still gets its nodes.
+      // ray hundreds of kilometres long still gets its nodes, and so does the
+      // sunlit piece beside the shadow, where the sunlight rises steeply from
+      // the grazing shadow ray's transmittance (the shadowed pieces cost no
+      // shadow rays).
       detail::path_nodes(piece.start_m, piece.end_m, -glm::dot(position, dir), options.view_samples,
                          nodes);
       counters.view += nodes.size();

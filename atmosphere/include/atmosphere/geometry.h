@@ -47,6 +47,16 @@ struct AtmosphereSegment {
 std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin, const glm::dvec3& dir,
                                                     double bottom_radius_m, double top_radius_m);
 
+// The part of the line origin + t dir (unit dir) inside the planet's shadow for a
+// point sun in the unit direction `sun`: the points whose ray toward the sun
+// meets the ground, i.e. the cylinder of radius `bottom_radius_m` around the
+// axis through the planet's centre along the sun, behind the terminator plane
+// (x . sun < 0). Distances near <= far, either may be negative or infinite (a
+// line parallel to the axis); nothing if the line stays in sunlight. The part
+// inside the planet itself is included: a view ray ends at the ground before it.
+std::optional<Interval> intersect_planet_shadow(const glm::dvec3& origin, const glm::dvec3& dir,
+                                                const glm::dvec3& sun, double bottom_radius_m);
+
 double safe_sqrt(double x);
 double clamp_cosine(double mu);
 

@@ -2,7 +2,9 @@
 // tables. Single scattering with shadow marching (Nishita): along the view ray,
 // at each sample the sunlight that reaches it is the solar irradiance times the
 // transmittance of a shadow ray marched toward the sun (zero where that ray meets
-// the planet), times sigma_s * phase; the result is attenuated back to the camera.
+// the planet: a point sun), times sigma_s * phase; the result is attenuated back
+// to the camera. The view ray's quadrature is split where it enters and leaves
+// the planet's shadow (intersect_planet_shadow), where that zero starts and ends.
 // The sun disk (transmitted solar radiance within its angular radius) and the
 // ground (Lambertian, lit by the transmitted sun) are included. Every fast path is
 // measured against it, so it shares no code with them beyond the physics layer.
