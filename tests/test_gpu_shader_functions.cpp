@@ -408,30 +408,35 @@ TEST_F(GpuShaderFunctions, SingleScatteringAndGroundAndSun) {
   expect_agree(11, "sun disk radiance", 2e-5, tiny);
 }
 
-// The view march for one band (8 segments of 2 intervals, Simpson's rule): as
-// compute_single_scattering above, the sun's visible fraction near the planet's
-// shadow dominates (2e-3; measured worst 7e-4); the view transmittance is a sum
-// of 17 rounded column steps times coefficients, exponentiated (tau up to ~40 at
-// the horizon: 40 * 64 kEps relative to T). With the shadow march: a sum of
-// quadratures. The node distances: lengths from a few roundings of lengths.
+// The view march for one band (8 segments of 2 intervals, Simpson's rule): a
+// sum of table lookups (1e-5 each, above) weighted by column steps; the view
+// transmittance is a sum of 17 rounded column steps times coefficients,
+// exponentiated (tau up to ~40 at the horizon: 40 * 64 kEps relative to T).
+// The sunlight steps at the planet's shadow, whose edges are found once per
+// ray and are nodes (no visible fraction of the sun's disk per node any more,
+// which amplified rounding by 1 / alpha: bound 2e-3, measured 7e-4 then; 6e-7
+// now). With the shadow march: a sum of quadratures. The node distances and
+// the shadow's edges: lengths from a few roundings of lengths (the edges: of
+// the stable quadratic's roots, whose coefficients reach (r mu)^2 ~ 4e13 m^2,
+// 2.4e6 m^2 of rounding: a few metres on a root ~1e5 m away).
 TEST_F(GpuShaderFunctions, ViewMarchForOneBand) {
   const double tiny[4] = {1e-9, 1e-9, 1e-9, 0.0};
-  expect_agree(14, "marched single scattering", 2e-3, tiny);
+  expect_agree(14, "marched single scattering", 1e-4, tiny);
   expect_agree(15, "marched view transmittance", 1e-4, tiny);
   expect_agree(16, "marched, shadow march", 1e-4, tiny);
   const double length_tol[4] = {kLength, kLength, kLength, kLength};
   expect_agree(17, "march node distances", 64 * kEps, length_tol);
+  expect_agree(23, "march shadow edges, perigee", 64 * kEps, length_tol);
 }
 
 // With the height fog: the fog's columns are closed forms whose largest rounding
 // is that of exp(-h / H)'s argument, amplified by h / H (up to 6e4 m / 200 m =
 // 300: 300 kEps = 2e-5 relative, times 4 for erfcx's ~20 roundings: 1e-4); the
-// marched radiance adds that to the sun fraction's 2e-3 above, the transmittance
-// to its 1e-4.
+// marched radiance and transmittance add that to their 1e-4 above.
 constexpr double kFogColumn = 1e-4;
 TEST_F(GpuShaderFunctions, ViewMarchThroughHeightFog) {
   const double tiny[4] = {1e-9, 1e-9, 1e-9, 0.0};
-  expect_agree(14, "fog: marched single scattering", 2e-3 + kFogColumn, tiny, Fog::kHeightFog);
+  expect_agree(14, "fog: marched single scattering", 1e-4 + kFogColumn, tiny, Fog::kHeightFog);
   expect_agree(15, "fog: marched view transmittance", 1e-4 + kFogColumn, tiny, Fog::kHeightFog);
   expect_agree(16, "fog: marched, shadow march", 1e-4 + kFogColumn, tiny, Fog::kHeightFog);
 }
@@ -450,7 +455,9 @@ TEST_F(GpuShaderFunctions, FogFunctions) {
 
 // Whole view rays, as the passes run them (view_ray.glsl): the sky (march,
 // ground, sun disk) and the aerial perspective in front of a point at distance d,
-// bounded like the march they are made of, with and without fog. Values are in
+// bounded by the march (1e-4) and the ground, whose sunlight keeps the sun's
+// visible fraction (1e-3 of it absolute near the terminator, see the lookups
+// above): 2e-3, with and without fog. Values are in
 // cd m^-2 (up to ~1e9 for the sun disk): the absolute floor is 1e-6 of a daylight
 // sky's 1e4.
 TEST_F(GpuShaderFunctions, WholeViewRays) {

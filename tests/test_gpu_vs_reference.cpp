@@ -127,10 +127,12 @@ TEST(GpuVsReference, SpectralModeMeetsTheTargets) {
 // differences of another GL implementation, which move the spectral mode's errors
 // by well under a quarter of the RGB values (the spectral mean is below 0.4%).
 // Measured worst, sun at -4 or 2 deg (ozone's Chappuis band shapes the twilight
-// spectrum between the three samples): mean 2.61%, p99 24.8%, mean dE00 7.61,
-// p99 dE00 10.6; sun at 10 deg and up: mean 0.85%, p99 1.65%, p99 dE00 4.70
-// (with spectrum_to_xyz_weights' hat reconstruction before: 13.3%, 98.6%, 11.0,
-// 14.0; 4.4%, 7.7%, 5.6).
+// spectrum between the three samples): mean 2.82%, p99 28.1%, mean dE00 7.61,
+// p99 dE00 10.6 (2.58% and 24.6% before the march was split at the planet's
+// shadow: its errors there, +18% and more at single wavelengths, had offset part
+// of the conversion's; tests/test_twilight.cpp); sun at 10 deg and up: mean
+// 0.85%, p99 1.65%, p99 dE00 4.70 (with spectrum_to_xyz_weights' hat
+// reconstruction before: 13.3%, 98.6%, 11.0, 14.0; 4.4%, 7.7%, 5.6).
 constexpr double kRegressionMargin = 1.25;
 TEST(GpuVsReference, RgbModeStaysWithinItsRegressionBounds) {
   double worst[2][4] = {};
@@ -142,8 +144,8 @@ TEST(GpuVsReference, RgbModeStaysWithinItsRegressionBounds) {
     w[1] = std::max(w[1], d.p99_relative_luminance_error);
     w[2] = std::max(w[2], d.mean_delta_e2000);
     w[3] = std::max(w[3], d.p99_delta_e2000);
-    EXPECT_LE(d.mean_relative_luminance_error, kRegressionMargin * 0.0261) << describe(row.view);
-    EXPECT_LE(d.p99_relative_luminance_error, kRegressionMargin * 0.248) << describe(row.view);
+    EXPECT_LE(d.mean_relative_luminance_error, kRegressionMargin * 0.0282) << describe(row.view);
+    EXPECT_LE(d.p99_relative_luminance_error, kRegressionMargin * 0.281) << describe(row.view);
     EXPECT_LE(d.mean_delta_e2000, kRegressionMargin * 7.61) << describe(row.view);
     EXPECT_LE(d.p99_delta_e2000, kRegressionMargin * 10.6) << describe(row.view);
     if (day) {

@@ -458,31 +458,70 @@ TEST(ShaderFunctions, SingleScatteringWithTableMatchesShadowMarch) {
   }
 }
 
-// The march's nodes: increasing, from 0 through the perigee (node near * n) to the
-// end of the ray, for rays with the perigee behind, inside and beyond the ray.
-TEST(ShaderFunctions, ViewMarchNodesCrowdAroundThePerigee) {
+// The march's nodes: increasing, from 0 through every cut (the perigee and the
+// shadow's edges, each on a node) to the end of the ray, for rays with the
+// perigee behind, inside and beyond the ray, with and without a shadow (inside
+// the ray, from its start, to its end, around the perigee or beside it); every
+// piece gets at least one segment, and the march has `segments` in all where
+// they suffice.
+TEST(ShaderFunctions, ViewMarchNodesCrowdAroundThePerigeeAndTheShadow) {
   const float length = 400e3f;
+  const sh::vec2 shadows[] = {{0.0f, 0.0f},     {50e3f, 120e3f}, {0.0f, 80e3f},
+                              {300e3f, length}, {0.0f, length},  {140e3f, 260e3f}};
   for (float t_p : {0.0f, 1e3f, 150e3f, 400e3f}) {
-    for (int segments : {1, 2, 8}) {
-      const int near = sh::get_view_march_near_segments(t_p, length, segments);
-      const int far = sh::get_view_march_far_segments(t_p, length, segments);
-      EXPECT_GE(near + far, 1);
-      EXPECT_LE(near + far, std::max(segments, 2));
-      const int n = 3;
-      const int last = (near + far) * n;
-      EXPECT_EQ(sh::get_view_march_node_distance(t_p, length, near, far, n, 0), 0.0f);
-      EXPECT_NEAR(sh::get_view_march_node_distance(t_p, length, near, far, n, last), length, 0.1f);
-      if (near > 0) {
-        EXPECT_EQ(sh::get_view_march_node_distance(t_p, length, near, far, n, near * n), t_p);
-      }
-      float previous = -1.0f;
-      for (int i = 0; i <= last; ++i) {
-        const float t = sh::get_view_march_node_distance(t_p, length, near, far, n, i);
-        EXPECT_GT(t, previous) << t_p << " " << segments << " " << i;
-        previous = t;
+    for (const sh::vec2 shadow : shadows) {
+      for (int segments : {1, 2, 8}) {
+        const int n = 4;
+        sh::vec4 ends;
+        sh::ivec4 last;
+        sh::get_view_march_pieces(t_p, shadow, length, segments, n, ends, last);
+        const auto node = [&](int i) {
+          return sh::get_view_march_node_distance(t_p, shadow, ends, last, n, i);
+        };
+        std::vector<float> cuts = {t_p};
+        if (shadow.x < shadow.y) cuts.insert(cuts.end(), {shadow.x, shadow.y});
+        int pieces = 0;
+        float start = 0.0f;
+        for (int k = 0; k < 4; ++k) {
+          EXPECT_GE(ends[k], start);
+          EXPECT_EQ((last[k] - (k > 0 ? last[k - 1] : 0)) % n, 0);
+          pieces += ends[k] > start ? 1 : 0;
+          start = ends[k];
+        }
+        // At least one segment per piece; `segments` in all when they suffice.
+        EXPECT_EQ(last.w, std::max(segments, std::max(pieces, 1)) * n)
+            << t_p << " " << shadow.x << " " << segments;
+        EXPECT_EQ(node(0), 0.0f);
+        EXPECT_NEAR(node(last.w), length, 0.1f);
+        for (int k = 0; k < 3; ++k) {
+          const float cut = node(last[k]);
+          EXPECT_NEAR(cut, ends[k], 0.1f);
+          if (ends[k] > 0.0f && ends[k] < length) {
+            EXPECT_TRUE(std::find(cuts.begin(), cuts.end(), ends[k]) != cuts.end());
+          }
+        }
+        float previous = -1.0f;
+        for (int i = 0; i <= last.w; ++i) {
+          const float t = node(i);
+          EXPECT_GT(t, previous) << t_p << " " << shadow.x << " " << segments << " " << i;
+          previous = t;
+        }
       }
     }
   }
+  // With a shadow the segments go by the square root of the pieces' lengths:
+  // perigee behind, sunlit [0, 16 km], shadow [16, 216 km], sunlit [216, 932
+  // km]: one each, and of the other 5 (shares 0.44, 1.57, 2.98, rounded by
+  // largest remainder to 0, 2, 3) two more to the shadow and three more to the
+  // long sunlit piece.
+  sh::vec4 ends;
+  sh::ivec4 last;
+  sh::get_view_march_pieces(0.0f, sh::vec2(16e3f, 216e3f), 932e3f, 8, 4, ends, last);
+  EXPECT_EQ(ends, sh::vec4(0.0f, 16e3f, 216e3f, 932e3f));
+  EXPECT_EQ(last, sh::ivec4(0, 4, 16, 32));
+  // Without one, the near and far parts get half each, whatever their lengths.
+  sh::get_view_march_pieces(2e3f, sh::vec2(0.0f), 932e3f, 8, 4, ends, last);
+  EXPECT_EQ(last, sh::ivec4(16, 16, 16, 32));
 }
 
 // The sky pass's one march (column densities accumulated along the ray for the

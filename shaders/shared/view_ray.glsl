@@ -78,11 +78,13 @@ vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittanc
   if (!ground && !sun_disk) return rgb;
   float bottom = u_atmosphere.atmosphere.bottom_radius;
   float mu_s_ground = cosine_at_distance(ray.r, ray.mu_s, ray.nu, distance, bottom);
-  vec2 ground_uv;
-  float ground_fraction;
-  vec3 unused_column;
-  get_sun_visibility(u_atmosphere.atmosphere, bottom, mu_s_ground, false, 1, ground_uv,
-                     ground_fraction, unused_column);
+  // The ground keeps the sun's disk setting smoothly (its visible fraction): a
+  // Lambertian ground's light, E cos(theta_s), is already near 0 where the disk
+  // crosses its horizon, so this differs from the reference's point sun by
+  // E T sin(alpha) at most there.
+  float ground_fraction = get_sun_visible_fraction(u_atmosphere.atmosphere, bottom, mu_s_ground);
+  vec2 ground_uv =
+      get_transmittance_texture_uv_from_r_mu(u_atmosphere.atmosphere, bottom, mu_s_ground);
   float fog_sun_column = 0.0f;
   if (ground && ATMOSPHERE_FOG_MEDIUM && ground_fraction > 0.0f) {
     fog_sun_column = get_fog_column(

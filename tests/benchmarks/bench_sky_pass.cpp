@@ -12,7 +12,11 @@
 //   now: one march for all bands, view transmittance from the column densities
 //   accumulated along it, Simpson's rule where the sunlight is smooth: rgb
 //   1045 / 817 ms = 600 / 510 x, spectral 3297 / 2727 ms = 1892 / 1703 x the
-//   empty pass (1.7 / 1.6 ms).
+//   empty pass (1.7 / 1.6 ms);
+//   split at the planet's shadow (LP_NUM_THREADS=0, CPU time, against the
+//   unsplit march interleaved in the same session, a busier machine): rgb
+//   1441 / 1394 ms against 1567 / 1617 ms, spectral 5478 / 5243 ms against
+//   5231 / 5660 ms; the instruction counts (callgrind): 0.99x and 1.004x.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

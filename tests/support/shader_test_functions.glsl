@@ -232,13 +232,23 @@ vec4 evaluate_test_function(ATMOSPHERE_UNIFORMS_PARAMS int f, IN(sampler2DArray)
     return f == 15 ? transmittance : radiance;
   }
   if (f == 17) {
+    // The march's pieces (split at the perigee and the planet's shadow) for 8
+    // segments of 3 intervals.
     float t_p = clamp(-r * mu, 0.0f, boundary);
-    int near = get_view_march_near_segments(t_p, boundary, 8);
-    int far = get_view_march_far_segments(t_p, boundary, 8);
-    return vec4(get_view_march_node_distance(t_p, boundary, near, far, 3, 1),
-                get_view_march_node_distance(t_p, boundary, near, far, 3, 7),
-                get_view_march_node_distance(t_p, boundary, near, far, 3, 13),
-                get_view_march_node_distance(t_p, boundary, near, far, 3, 24));
+    vec2 shadow = get_view_march_shadow(u_atmosphere.atmosphere, r, h, mu, mu_s, nu, boundary);
+    vec4 ends;
+    ivec4 last;
+    get_view_march_pieces(t_p, shadow, boundary, 8, 3, ends, last);
+    return vec4(get_view_march_node_distance(t_p, shadow, ends, last, 3, 1),
+                get_view_march_node_distance(t_p, shadow, ends, last, 3, 7),
+                get_view_march_node_distance(t_p, shadow, ends, last, 3, 13),
+                get_view_march_node_distance(t_p, shadow, ends, last, 3, last.w));
+  }
+  if (f == 23) {
+    // The march's shadow interval and perigee on the ray to the boundary.
+    float t_p = clamp(-r * mu, 0.0f, boundary);
+    vec2 shadow = get_view_march_shadow(u_atmosphere.atmosphere, r, h, mu, mu_s, nu, boundary);
+    return vec4(shadow, t_p, boundary);
   }
   if (f == 18) {
     // The GL fog factor at distance d, the fog's column over [0, min(d, boundary)]
