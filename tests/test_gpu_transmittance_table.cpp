@@ -213,6 +213,24 @@ TEST(GpuTransmittanceTable, TexelsAreTheCpuBuildsOnBothPaths) {
   }
 }
 
+// The lookup error of `table` (earth preset) against the double-precision
+// optical depth over rays to the ground or to the top, printed.
+testing::TableErrorStats lookup_error(const TransmittanceTable& table, bool ground,
+                                      const char* name) {
+  testing::TableErrorGrid grid;
+  grid.altitudes = 40;
+  grid.directions = 200;
+  grid.reference_samples = 2048;
+  grid.ground_rays = ground;
+  grid.sky_rays = !ground;
+  const testing::TableErrorStats s = testing::measure_table_error(earth_preset(), table, grid);
+  std::printf("%-36s rays to the %-6s: max %.3e mean %.3e beyond conditioning %.3e (%ld)\n", name,
+              ground ? "ground" : "top", s.max_relative, s.mean_relative, s.max_beyond_conditioning,
+              s.count);
+  EXPECT_GT(s.count, 5000);
+  return s;
+}
+
 // Against the double-precision optical depth (optical_depth.h): the GPU table
 // at the CPU build's default size meets the CPU table's own bounds
 // (tests/test_transmittance_table.cpp: max 1e-3 relative error of T where T >
@@ -226,17 +244,7 @@ TEST(GpuTransmittanceTable, LookupErrorMeetsTheCpuTablesBounds) {
     const TransmittanceTable gpu =
         build_on_gpu(gl::TablePath::kCompute, earth_preset(), c.wavelengths, c.options);
     for (bool ground : {false, true}) {
-      testing::TableErrorGrid grid;
-      grid.altitudes = 40;
-      grid.directions = 200;
-      grid.reference_samples = 2048;
-      grid.ground_rays = ground;
-      grid.sky_rays = !ground;
-      const testing::TableErrorStats s = testing::measure_table_error(earth_preset(), gpu, grid);
-      std::printf("%-36s rays to the %-6s: max %.3e mean %.3e beyond conditioning %.3e (%ld)\n",
-                  c.name, ground ? "ground" : "top", s.max_relative, s.mean_relative,
-                  s.max_beyond_conditioning, s.count);
-      EXPECT_GT(s.count, 5000);
+      const testing::TableErrorStats s = lookup_error(gpu, ground, c.name);
       EXPECT_LE(s.max_beyond_conditioning, 1e-3) << c.name;
       if (!ground) {
         EXPECT_LE(s.max_relative, 1e-3) << c.name;
@@ -263,17 +271,7 @@ TEST(GpuTransmittanceTable, RenderersDefaultTableStaysWithinItsRegressionGuards)
     const TransmittanceTable gpu =
         build_on_gpu(gl::TablePath::kCompute, earth_preset(), c.wavelengths, c.options);
     for (bool ground : {false, true}) {
-      testing::TableErrorGrid grid;
-      grid.altitudes = 40;
-      grid.directions = 200;
-      grid.reference_samples = 2048;
-      grid.ground_rays = ground;
-      grid.sky_rays = !ground;
-      const testing::TableErrorStats s = testing::measure_table_error(earth_preset(), gpu, grid);
-      std::printf("%-36s rays to the %-6s: max %.3e mean %.3e beyond conditioning %.3e (%ld)\n",
-                  c.name, ground ? "ground" : "top", s.max_relative, s.mean_relative,
-                  s.max_beyond_conditioning, s.count);
-      EXPECT_GT(s.count, 5000);
+      const testing::TableErrorStats s = lookup_error(gpu, ground, c.name);
       if (ground) {
         EXPECT_LE(s.max_beyond_conditioning, kRegressionMargin * 2.7e-3) << c.name;
         EXPECT_LE(s.mean_relative, kRegressionMargin * 3.4e-4) << c.name;

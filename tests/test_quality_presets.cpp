@@ -161,6 +161,11 @@ TEST(ShippedQualityTable, IsReadableAndHasTheDefaultOnce) {
   EXPECT_TRUE(d->is_default);
 }
 
+// Every preset is measured; fast and high lie on the front. The default is the
+// cheapest configuration that passes the finer tests the bench's suite cannot
+// see (tests/test_gpu_continuity.cpp's horizon at sunset, test_gpu_aerial_
+// perspective.cpp's 72 views: README, Real time), so cheaper rows may match its
+// errors over the suite; it must meet the accuracy targets there.
 TEST(ShippedQualityTable, EveryPresetIsMeasuredAndOnTheParetoFront) {
   const auto& table = atmosphere::measured_quality_table();
   const std::vector<bool> front = atmosphere::pareto_front(table);
@@ -170,6 +175,12 @@ TEST(ShippedQualityTable, EveryPresetIsMeasuredAndOnTheParetoFront) {
     ASSERT_NE(row, nullptr) << "preset " << name << " (" << config << ") is not measured"
                             << kRegenerate;
     EXPECT_EQ(row->preset.value_or(""), name) << config;
+    if (name == "default") {
+      EXPECT_LE(row->mean_luminance_error, 0.01);
+      EXPECT_LE(row->p99_luminance_error, 0.03);
+      EXPECT_LE(row->p99_ciede2000, 2.0);
+      continue;
+    }
     for (const QualityMeasurement& other : table) {
       EXPECT_FALSE(atmosphere::dominates(other, *row))
           << "preset " << name << " (" << config << ", ratio " << row->ratio

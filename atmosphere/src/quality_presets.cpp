@@ -234,7 +234,7 @@ std::string knob_keys() {
 // --- Presets ----------------------------------------------------------------------
 
 // The presets as text, chosen from the measured table (atmosphere-render bench):
-// each on its Pareto front. "default" is the library's defaults.
+// fast and high on its Pareto front. "default" is the library's defaults.
 struct Preset {
   const char* name;
   const char* config;  // nullptr: RenderQuality{}

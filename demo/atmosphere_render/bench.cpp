@@ -333,7 +333,7 @@ atmosphere::AtmosphereParams bench_scene_atmosphere() {
 namespace {
 
 // Bump when the cached images' meaning changes.
-constexpr const char* kCacheVersion = "atmosphere-bench-reference-2";
+constexpr const char* kCacheVersion = "atmosphere-bench-reference-3";
 
 std::string cache_key(const atmosphere::AtmosphereParams& params,
                       const atmosphere::ReferenceOptions& options, const SuiteView& v) {

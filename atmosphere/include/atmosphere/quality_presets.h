@@ -53,8 +53,10 @@ std::string to_string(const RenderQuality& quality);
 // library's default. Errors name the key, the text and the valid form or range.
 Result<RenderQuality> parse_render_quality(const std::string& text);
 
-// The presets, cheapest first: "fast", "default", "high". Each lies on the
-// measured Pareto front of the shipped table (tests/test_quality_presets.cpp).
+// The presets, cheapest first: "fast", "default", "high". fast and high lie
+// on the measured Pareto front of the shipped table; default is the library's
+// defaults, the cheapest that pass the finer tests the bench's suite cannot
+// see, and meets the accuracy targets (tests/test_quality_presets.cpp).
 std::vector<std::string> quality_preset_names();
 // The named preset; an error names the valid ones.
 Result<RenderQuality> quality_preset(const std::string& name);

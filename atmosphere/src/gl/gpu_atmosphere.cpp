@@ -35,13 +35,7 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
                              const QualitySettings& quality, bool changed, RenderReport& report) {
   if (!atmosphere_buffer_) atmosphere_buffer_ = make_buffer(gl_);
   if (!view_buffer_) view_buffer_ = make_buffer(gl_);
-  if (!sampler_) {
-    sampler_ = make_sampler(gl_);
-    gl_.SamplerParameteri(sampler_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl_.SamplerParameteri(sampler_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl_.SamplerParameteri(sampler_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl_.SamplerParameteri(sampler_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  }
+  if (!sampler_) sampler_ = make_linear_clamp_sampler(gl_);
   if (changed || !table_) {
     const std::vector<double>& wavelengths = colour.wavelengths_nm;
     // The colour weights. The RGB mode's three samples get XYZ weights fitted

@@ -43,6 +43,16 @@ GlName make_sampler(const GlApi& gl) {
   return GlName(gl, name, [](const GlApi& g, GLuint n) { g.DeleteSamplers(1, &n); });
 }
 
+GlName make_linear_clamp_sampler(const GlApi& gl) {
+  GlName sampler = make_sampler(gl);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+    gl.SamplerParameteri(sampler.get(), wrap, GL_CLAMP_TO_EDGE);
+  }
+  gl.SamplerParameteri(sampler.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.SamplerParameteri(sampler.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  return sampler;
+}
+
 GlName make_framebuffer(const GlApi& gl) {
   GLuint name = 0;
   gl.GenFramebuffers(1, &name);

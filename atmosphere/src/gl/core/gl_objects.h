@@ -36,6 +36,9 @@ GlName make_texture(const GlApi& gl);
 GlName make_buffer(const GlApi& gl);
 GlName make_vertex_array(const GlApi& gl);
 GlName make_sampler(const GlApi& gl);
+// A sampler that filters linearly and clamps every coordinate to the edge (the
+// tables' lookups: their edges hold the first and last texel centres).
+GlName make_linear_clamp_sampler(const GlApi& gl);
 GlName make_framebuffer(const GlApi& gl);
 // Takes ownership of a linked program.
 GlName adopt_program(const GlApi& gl, GLuint program);

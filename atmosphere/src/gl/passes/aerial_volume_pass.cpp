@@ -29,12 +29,7 @@ Result<AerialVolume> AerialVolume::create(const GlApi& gl, const PassBindings& b
   volume.inscatter_ = make_texture(gl);
   volume.transmittance_ = make_texture(gl);
   volume.framebuffer_ = make_framebuffer(gl);
-  volume.sampler_ = make_sampler(gl);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-    gl.SamplerParameteri(volume.sampler_.get(), wrap, GL_CLAMP_TO_EDGE);
-  }
-  gl.SamplerParameteri(volume.sampler_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.SamplerParameteri(volume.sampler_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  volume.sampler_ = make_linear_clamp_sampler(gl);
   GlStateDeclaration declared;
   declared.texture_units = {bindings.texture_unit + 2};
   declared.framebuffers = true;

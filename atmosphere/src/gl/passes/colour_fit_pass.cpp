@@ -85,11 +85,7 @@ Result<ColourFitPass> ColourFitPass::create(const GlApi& gl, const PassBindings&
   pass.ray_texture_ = make_texture(gl);
   pass.output_ = make_texture(gl);
   pass.vertex_array_ = make_vertex_array(gl);
-  pass.sampler_ = make_sampler(gl);
-  gl.SamplerParameteri(pass.sampler_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.SamplerParameteri(pass.sampler_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.SamplerParameteri(pass.sampler_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl.SamplerParameteri(pass.sampler_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  pass.sampler_ = make_linear_clamp_sampler(gl);
   for (int i = 0; i < 2; ++i) {
     pass.framebuffers_[i] = make_framebuffer(gl);
     pass.atmosphere_buffers_[i] = make_buffer(gl);

@@ -17,11 +17,7 @@ Result<SkyViewTable> SkyViewTable::create(const GlApi& gl, const PassBindings& b
   table.program_ = std::move(program).value();
   table.texture_ = make_texture(gl);
   table.framebuffer_ = make_framebuffer(gl);
-  table.sampler_ = make_sampler(gl);
-  gl.SamplerParameteri(table.sampler_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.SamplerParameteri(table.sampler_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.SamplerParameteri(table.sampler_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl.SamplerParameteri(table.sampler_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  table.sampler_ = make_linear_clamp_sampler(gl);
   GlStateDeclaration declared;
   declared.texture_units = {bindings.texture_unit + 1};
   declared.framebuffers = true;
