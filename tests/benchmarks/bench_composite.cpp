@@ -9,7 +9,10 @@
 // composite leaves to the sky pass). Configurations: GL EXP fog alone (no
 // aerial perspective), the aerial perspective alone, both, and the aerial
 // perspective with a height fog medium (presets/fog/height-fog.json), in the
-// default spectral mode (24 wavelengths) and the RGB mode.
+// default spectral mode (24 wavelengths) and the RGB mode, at the default
+// quality: the aerial-perspective volume, built on the first frame of the
+// static view and looked up after (bench's frame rebuilds it every frame),
+// except in the height fog, where the composite marches per pixel.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

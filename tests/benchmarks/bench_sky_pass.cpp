@@ -1,7 +1,8 @@
 // The sky pass at 1280x720 on OSMesa (llvmpipe), as a ratio to an empty
 // full-screen pass (a constant colour through the same full-screen triangle into
-// the same RGBA32F target) measured in the same run, for the spectral (24
-// wavelengths) and RGB modes; and the transmittance table's CPU build time.
+// the same RGBA32F target) measured in the same run: the march for the spectral
+// (24 wavelengths) and RGB modes, the sky-view table (the default) built once and
+// rebuilt every frame; and the transmittance table's CPU build time.
 //   build/tests/benchmarks/bench_sky_pass
 // Measured (llvmpipe, Mesa 22.3.6, LLVM 15, 2 cores shared with other work; the
 // ratio is the number to compare, the milliseconds move with the machine's
@@ -26,6 +27,7 @@
 
 #include "atmosphere/headless.h"
 #include "atmosphere/params.h"
+#include "atmosphere/quality.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/units.h"
 #include "support/gpu_timing.h"
@@ -48,25 +50,48 @@ SkyView game_view() {
   return view;
 }
 
-void sky_pass(benchmark::State& state, const std::string& name, const ColourSettings& colour) {
+// The sky pass by `method`; with `rebuild`, the sun's elevation nudged every
+// frame so that the sky-view table is rebuilt every frame (a moving sun or a
+// climbing camera), else the table is built once, before the timed frames.
+void sky_pass(benchmark::State& state, const std::string& name, const ColourSettings& colour,
+              SkyMethod method, bool rebuild = false) {
   Gpu& g = gpu();
   Result<SkyRenderer> renderer = SkyRenderer::create(g.context.loader());
-  if (!renderer || !renderer.value().set_colour(colour).ok() || !renderer.value().prepare().ok()) {
+  QualitySettings quality;
+  quality.sky = method;
+  if (!renderer || !renderer.value().set_colour(colour).ok() ||
+      !renderer.value().set_quality(quality).ok() || !renderer.value().prepare().ok()) {
     state.SkipWithError("renderer setup failed");
     return;
   }
-  const SkyView view = game_view();
+  SkyView view = game_view();
   const DrawTarget target = g.target.draw_target();
+  if (!renderer.value().draw(view, target).ok()) state.SkipWithError("draw failed");
+  int frame = 0;
   time_frames(state, name, [&] {
+    if (rebuild) view.sun_elevation_rad = radians(15.0 + 0.01 * (++frame % 2));
     if (!renderer.value().draw(view, target).ok()) state.SkipWithError("draw failed");
   });
 }
 
 void BM_SkyPassSpectral(benchmark::State& state) {
-  sky_pass(state, "sky spectral (24 wavelengths)", ColourSettings::spectral());
+  sky_pass(state, "sky march spectral (24 wavelengths)", ColourSettings::spectral(),
+           SkyMethod::kMarch);
 }
 void BM_SkyPassRgb(benchmark::State& state) {
-  sky_pass(state, "sky rgb (3 wavelengths)", ColourSettings::rgb());
+  sky_pass(state, "sky march rgb (3 wavelengths)", ColourSettings::rgb(), SkyMethod::kMarch);
+}
+void BM_SkyViewTableSpectral(benchmark::State& state) {
+  sky_pass(state, "sky-view table spectral (24), built once", ColourSettings::spectral(),
+           SkyMethod::kSkyViewTable);
+}
+void BM_SkyViewTableSpectralRebuilt(benchmark::State& state) {
+  sky_pass(state, "sky-view table spectral (24), rebuilt every frame", ColourSettings::spectral(),
+           SkyMethod::kSkyViewTable, true);
+}
+void BM_SkyViewTableRgbRebuilt(benchmark::State& state) {
+  sky_pass(state, "sky-view table rgb, rebuilt every frame", ColourSettings::rgb(),
+           SkyMethod::kSkyViewTable, true);
 }
 
 void BM_TransmittanceTableBuild(benchmark::State& state, int wavelengths) {
@@ -87,6 +112,9 @@ void BM_TransmittanceTableBuild(benchmark::State& state, int wavelengths) {
 BENCHMARK(BM_EmptyPass)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_SkyPassSpectral)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_SkyPassRgb)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_SkyViewTableSpectral)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_SkyViewTableSpectralRebuilt)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_SkyViewTableRgbRebuilt)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK_CAPTURE(BM_TransmittanceTableBuild, rgb, 3)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_TransmittanceTableBuild, spectral24, 24)
     ->Unit(benchmark::kMillisecond)
