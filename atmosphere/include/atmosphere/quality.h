@@ -36,7 +36,10 @@ struct QualitySettings {
   SkyMethod sky = SkyMethod::kSkyViewTable;
   // The sky-view table: texels of azimuth from the sun, [2, 4096]; texels of
   // zenith angle, even, [2, 4096] (half above the horizon, half below); march
-  // intervals per texel, [1, 1024].
+  // intervals per texel, [1, 1024]. The defaults are the cheapest measured
+  // that keep the horizon at sunset within 3 % of the march
+  // (tests/test_gpu_continuity.cpp; 128 x 96 errs by over 6 % there, though
+  // atmosphere-render bench's coarser suite sees no difference).
   int sky_view_width = 192;
   int sky_view_height = 128;
   int sky_view_samples = 32;
@@ -74,7 +77,9 @@ struct QualitySettings {
   // slices along the view rays, [2, 512]; march intervals per texel of a
   // slice, [1, 1024]; the last slice's distance (m), > 0, or 0 for the
   // longest line of sight in the atmosphere from the camera (scene points
-  // beyond the last slice take its values).
+  // beyond the last slice take its values). The defaults keep
+  // tests/test_gpu_aerial_perspective.cpp's 72 views within the targets (p99
+  // 1.83 %; 8 intervals: 4.1 %).
   AerialMethod aerial = AerialMethod::kVolume;
   int aerial_volume_width = 32;
   int aerial_volume_height = 32;
