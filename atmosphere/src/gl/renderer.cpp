@@ -87,8 +87,8 @@ namespace {
 //    in the earth preset's 60 km, p99 0.6 % at 20 km, 1.5 % at 40 km, 3.1 % at
 //    50 km, 4.8 % at 59 km (the march 0.17 %);
 //  - the sun's elevation above the camera's horizon (rad): p99 at this margin
-//    0.4 % from the ground, 1.4 % from 1 km, 2.0 % from 10 km, 1.1 % from 30 km;
-//    below the horizon 7-25 %.
+//    0.6 % from the ground, 1.0 % from 1 km, 2.8 % from 10 km, 1.8 % from 30 km;
+//    below the horizon 8-20 %.
 constexpr double kSkyViewMaxAltitudeFraction = 2.0 / 3.0;
 constexpr double kSkyViewSunMargin_rad = radians(0.5);
 
@@ -322,6 +322,12 @@ struct SkyRenderer::Impl {
     return {};
   }
 
+  // The cosine of the sun's zenith angle at the camera of view `v`.
+  static double sun_zenith_cosine(const shader::ViewParameters& v) {
+    const glm::dvec3 zenith = glm::normalize(glm::dvec3(v.camera));
+    return glm::clamp(glm::dot(zenith, glm::dvec3(v.sun_direction)), -1.0, 1.0);
+  }
+
   // Whether the sky of view `v` is looked up in the sky-view table: the quality
   // asks for it, the sunlight comes from the transmittance table (the shadow
   // march is a comparison mode of the march), the camera is in the atmosphere
@@ -339,9 +345,7 @@ struct SkyRenderer::Impl {
     if (altitude > kSkyViewMaxAltitudeFraction * (params.top_radius_m - params.bottom_radius_m)) {
       return false;
     }
-    const glm::dvec3 zenith = glm::normalize(glm::dvec3(v.camera));
-    const double sun_elevation =
-        std::asin(glm::clamp(glm::dot(zenith, glm::dvec3(v.sun_direction)), -1.0, 1.0));
+    const double sun_elevation = std::asin(sun_zenith_cosine(v));
     const double horizon_dip =
         std::acos(std::min(1.0, params.bottom_radius_m / (params.bottom_radius_m + altitude)));
     return sun_elevation >= kSkyViewSunMargin_rad - horizon_dip;
@@ -350,13 +354,10 @@ struct SkyRenderer::Impl {
   // Brings the sky-view table up to date for the view `v` (built if the camera's
   // altitude, the sun's zenith cosine, the ground or the atmosphere changed).
   Status update_sky_view(const shader::ViewParameters& v) {
-    const glm::dvec3 camera(v.camera);
-    const glm::dvec3 zenith = glm::normalize(camera);
     SkyViewKey key;
-    key.r = static_cast<float>(glm::length(camera));
+    key.r = static_cast<float>(glm::length(glm::dvec3(v.camera)));
     key.h = v.camera.w;
-    key.mu_s =
-        static_cast<float>(glm::clamp(glm::dot(zenith, glm::dvec3(v.sun_direction)), -1.0, 1.0));
+    key.mu_s = static_cast<float>(sun_zenith_cosine(v));
     key.ground = v.ground;
     key.atmosphere_version = atmosphere_version;
     gl::PassVariant variant = base_variant();
@@ -439,7 +440,7 @@ struct SkyRenderer::Impl {
   // fog layer a few scale heights thick crosses a grazing view ray within a few
   // of the volume's texels and slices: over test_gpu_aerial_perspective's views,
   // p99 errors up to 40 % in the height-fog preset (100 m scale height) seen
-  // from 1 km against 1.85 % without fog, so fog is marched per pixel.
+  // from 1 km against 1.83 % without fog, so fog is marched per pixel.
   bool uses_aerial_volume(const shader::ViewParameters& v) const {
     return quality.aerial == AerialMethod::kVolume && v.aerial_perspective != 0 &&
            v.shadow_march == 0 && !(params.fog && params.fog->mode == FogMode::kMedium);
