@@ -17,7 +17,11 @@
 //   split at the planet's shadow (LP_NUM_THREADS=0, CPU time, against the
 //   unsplit march interleaved in the same session, a busier machine): rgb
 //   1441 / 1394 ms against 1567 / 1617 ms, spectral 5478 / 5243 ms against
-//   5231 / 5660 ms; the instruction counts (callgrind): 0.99x and 1.004x.
+//   5231 / 5660 ms; the instruction counts (callgrind): 0.99x and 1.004x;
+//   the sky-view table (the default since, LP_NUM_THREADS=0): spectral built
+//   once 20.4 ms = 25x, rebuilt every frame 160 ms = 196x (rgb 60.9 ms = 75x),
+//   against the march's rgb 1447 ms = 1773x and spectral 4817 ms = 5900x in the
+//   same run (empty pass 0.82 ms).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
