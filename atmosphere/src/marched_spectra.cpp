@@ -81,7 +81,10 @@ std::vector<glm::dvec3> MarchedSpectra::radiance(double altitude_m, const glm::d
     layers.layers = groups_[g].atmosphere.band_count;
     shader::ViewRay ray;
     shader::get_camera_view_ray(groups_[g], view, shader::vec3(direction), ray);
-    out[g] = glm::dvec3(shader::get_sky_radiance(groups_[g], view, layers, ray));
+    // Single scattering: the fit's spectra need their shapes only (view_ has
+    // multiple_scattering 0, so the empty table is never read).
+    out[g] = glm::dvec3(
+        shader::get_sky_radiance(groups_[g], view, layers, shader::sampler2DArray{}, ray));
   }
   return out;
 }

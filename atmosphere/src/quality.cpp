@@ -39,6 +39,12 @@ Status validate(const QualitySettings& q) {
     error << "quality.aerial_volume_max_distance_m = " << q.aerial_volume_max_distance_m
           << " must be finite and >= 0 (0: the longest line of sight)\n";
   }
+  check("multiple_scattering_width", q.multiple_scattering_width, 2, 256);
+  check("multiple_scattering_height", q.multiple_scattering_height, 2, 256);
+  check("multiple_scattering_zenith_directions", q.multiple_scattering_zenith_directions, 1, 64);
+  check("multiple_scattering_azimuth_directions", q.multiple_scattering_azimuth_directions, 1,
+        64);
+  check("multiple_scattering_samples", q.multiple_scattering_samples, 2, 256);
   std::string text = error.str();
   if (text.empty()) return {};
   text.pop_back();

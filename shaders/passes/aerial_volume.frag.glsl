@@ -45,7 +45,7 @@ void main() {
     float length = distance_to_top_atmosphere_boundary(u_atmosphere.atmosphere, ray.r, ray.mu);
     vec3 s;
     vec3 t;
-    march_aerial_segment(u_transmittance, ray, min(distance - ray.offset, length), s, t);
+    march_aerial_segment(u_transmittance, u_multiple_scattering, ray, min(distance - ray.offset, length), s, t);
     inscatter = vec4(s, 1.0f);
     transmittance = vec4(t, 1.0f);
   }

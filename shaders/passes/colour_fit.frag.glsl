@@ -20,5 +20,5 @@ void main() {
   ViewRay ray;
   get_view_ray(u_atmosphere.atmosphere, vec4(0.0f, 0.0f, view.w, sun.w), vec3(sun), vec3(view),
                ray);
-  radiance = vec4(get_sky_radiance(u_transmittance, ray), 1.0f);
+  radiance = vec4(get_sky_radiance(u_transmittance, u_multiple_scattering, ray), 1.0f);
 }

@@ -48,7 +48,7 @@ void main() {
   } else if (ATMOSPHERE_AERIAL_PERSPECTIVE) {
     ViewRay ray;
     get_camera_view_ray(direction, ray);
-    march_aerial_perspective(u_transmittance, ray, distance, s, t);
+    march_aerial_perspective(u_transmittance, u_multiple_scattering, ray, distance, s, t);
   }
   apply_gl_fog(distance, dot(direction, vec3(u_view.forward)), s, t);
   inscatter = vec4(s, 0.0f);

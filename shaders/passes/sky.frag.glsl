@@ -50,7 +50,7 @@ void main() {
   } else {
     ViewRay ray;
     get_camera_view_ray(direction, ray);
-    rgb = get_sky_radiance(u_transmittance, ray);
+    rgb = get_sky_radiance(u_transmittance, u_multiple_scattering, ray);
   }
   frag_colour = get_output_colour(rgb);
 }

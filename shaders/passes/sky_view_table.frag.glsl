@@ -17,5 +17,5 @@ void main() {
   vec3 direction = vec3(sin_theta * cos(phi), sin_theta * sin(phi), mu);
   ViewRay ray;
   get_camera_view_ray(direction, ray);
-  radiance = vec4(get_sky_radiance(u_transmittance, ray), 1.0f);
+  radiance = vec4(get_sky_radiance(u_transmittance, u_multiple_scattering, ray), 1.0f);
 }

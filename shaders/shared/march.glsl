@@ -8,6 +8,7 @@
 #include "fog.glsl"
 #include "geometry.glsl"
 #include "media.glsl"
+#include "multiple_scattering.glsl"
 #include "transmittance.glsl"
 #ifndef ATMOSPHERE_CPP
 #include "uniforms.glsl"
@@ -331,6 +332,16 @@ vec4 get_fitted_weight_of_end(vec4 x) {
 #define ATMOSPHERE_FOG_MEDIUM (u_atmosphere.fog.mode == kFogMedium)
 #endif
 
+// Whether the march adds the light scattered more than once (the
+// multiple-scattering table): a compile-time constant on the GPU, as the fog's
+// (llvmpipe would look the table up at every node either way); on the CPU, the
+// view's flag; off in a GPU program that does not say.
+#ifdef ATMOSPHERE_CPP
+#define ATMOSPHERE_MULTIPLE_SCATTERING (u_view.multiple_scattering != 0)
+#elif !defined(ATMOSPHERE_MULTIPLE_SCATTERING)
+#define ATMOSPHERE_MULTIPLE_SCATTERING false
+#endif
+
 // A view ray from the camera, planet-relative: where its march starts (radius r,
 // altitude h (exact, see altitude_at_distance), cosines mu, mu_s, nu there;
 // `offset` m from the camera, when the camera is above the atmosphere) and
@@ -363,25 +374,31 @@ float get_view_march_fog_column(IN(FogParameters) fog, float fog_start, float fo
 
 // Node i's contribution for one band, from the wavelength-independent node
 // data: `weighted`, its quadrature weight times its integrand (W m^-2 sr^-1
-// nm^-1), and `integrand`, the atmosphere's in-scattering per unit length there
-// (with the fog's transmittance), for Simpson's correction. rho and column: the
-// atmosphere's densities and its column densities from the start; the sun's
-// table coordinate or marched column and fog column (see
+// nm^-1), and, for Simpson's correction, `integrand`, the atmosphere's
+// in-scattering of sunlight per unit length there (with the fog's
+// transmittance), and `ms_integrand`, its in-scattering of the light that has
+// scattered before (multiple_scattering.glsl; zero without it). rho and column:
+// the atmosphere's densities and its column densities from the start; the
+// sun's table coordinate or marched column and fog column (see
 // get_view_march_sunlight); `sun_sides`, 1 where the interval left (x) and right
 // (y) of the node is sunlit and 0 where it is in the planet's shadow (a node in
 // the shadow has neither, one on its edge one: the step in the sunlight is
 // integrated exactly); the phase functions (Rayleigh, Mie, fog) at nu; the
 // lengths of the intervals left and right of the node; the fog's view columns
-// at nodes i - 1, i, i + 1 (with_fog: the fog medium is on). The view
-// transmittance exp(-beta . C) comes from the columns accumulated along the march
-// (no lookups; Hillaire 2020 does likewise), the sunlight's from the table (or
-// the shadow march) times the fog's along the sun ray; without fog one
-// exponential serves both.
+// at nodes i - 1, i, i + 1 (with_fog: the fog medium is on); `ms`, the band's
+// Psi_ms at the node (zero without multiple scattering), which the shadow does
+// not switch off and which the fog scatters as it scatters its ambient light.
+// The view transmittance exp(-beta . C) comes from the columns accumulated along
+// the march (no lookups; Hillaire 2020 does likewise), the sunlight's from the
+// table (or the shadow march) times the fog's along the sun ray; without fog
+// and multiple scattering one exponential serves both.
 void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) transmittance_texture,
                                   int layer, bool shadow_march, vec3 rho, vec3 column, vec2 sun_uv,
                                   vec2 sun_sides, vec3 sun_column, float fog_sun_column,
                                   vec3 phases, float h_left, float h_right, bool with_fog,
-                                  vec3 fog_columns, OUT(vec4) weighted, OUT(vec4) integrand) {
+                                  vec3 fog_columns, bool multiple_scattering, vec4 ms,
+                                  OUT(vec4) weighted, OUT(vec4) integrand,
+                                  OUT(vec4) ms_integrand) {
   vec4 scattering = band.rayleigh_scattering * (rho.x * phases.x) +
                     band.mie_scattering * (rho.y * phases.y);
   vec4 tau_view = get_extinction(band, column);
@@ -392,7 +409,8 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) tr
                                             sun_uv, sun_column) +
               band.fog_extinction * fog_sun_column;
   }
-  if (!with_fog) {
+  ms_integrand = vec4(0.0f);
+  if (!with_fog && !multiple_scattering) {
     integrand = exp(-(tau_view + tau_sun)) * (band.solar_irradiance * sunlit) * scattering;
     weighted = integrand * (0.5f * (h_left * sun_sides.x + h_right * sun_sides.y));
     return;
@@ -400,8 +418,18 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) tr
   vec4 view = exp(-tau_view);
   vec4 sun = sunlit > 0.0f ? exp(-tau_sun) * band.solar_irradiance : vec4(0.0f);
   vec4 f = view * sun * scattering;
+  if (multiple_scattering) {
+    ms_integrand =
+        view * (band.rayleigh_scattering * rho.x + band.mie_scattering * rho.y) * ms;
+  }
+  if (!with_fog) {
+    integrand = f;
+    weighted = f * (0.5f * (h_left * sun_sides.x + h_right * sun_sides.y)) +
+               ms_integrand * (0.5f * (h_left + h_right));
+    return;
+  }
   vec4 q_sun = view * sun * phases.z;
-  vec4 q_ambient = view * band.fog_ambient_radiance;
+  vec4 q_ambient = view * (band.fog_ambient_radiance + ms);
   float c_left = fog_columns.y - fog_columns.x;
   float c_right = fog_columns.z - fog_columns.y;
   vec4 fog_here = exp(-band.fog_extinction * fog_columns.y);
@@ -411,9 +439,11 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) tr
   vec4 left_sun = left * sun_sides.x;
   vec4 right_sun = right * sun_sides.y;
   weighted = f * (h_left * left_sun + h_right * right_sun) +
+             ms_integrand * (h_left * left + h_right * right) +
              band.fog_scattering * (q_sun * (c_left * left_sun + c_right * right_sun) +
                                     q_ambient * (c_left * left + c_right * right));
   integrand = f * fog_here;
+  ms_integrand *= fog_here;
 }
 
 // The march along `ray` over [0, segment_length] for every band of the
@@ -449,7 +479,8 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) tr
 // bench_sky_pass, RGB, single-threaded CPU time). Every caller (both passes, the
 // CPU and the tests) runs this function.
 vec3 march_view_ray(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
-                    IN(ViewRay) ray, float segment_length, OUT(ViewMarchColumns) columns) {
+                    IN(sampler2DArray) multiple_scattering_texture, IN(ViewRay) ray,
+                    float segment_length, OUT(ViewMarchColumns) columns) {
   // Read from the uniform buffer once per ray: llvmpipe reloads a uniform
   // buffer's values at every use.
   AtmosphereParameters atmosphere = u_atmosphere.atmosphere;
@@ -465,6 +496,7 @@ vec3 march_view_ray(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_
   int intervals = piece_last.w;
   bool simpson = samples_per_segment % 2 == 0;
   bool with_fog = ATMOSPHERE_FOG_MEDIUM;
+  bool multiple_scattering = ATMOSPHERE_MULTIPLE_SCATTERING;
   vec3 phases = vec3(rayleigh_phase_function(ray.nu), mie_phase_function(atmosphere, ray.nu),
                      henyey_greenstein_phase_function(u_atmosphere.fog.g, ray.nu));
   // Where the fog starts along the march (its start distance is from the
@@ -518,33 +550,45 @@ vec3 march_view_ray(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_
     }
     float h_left = t - t_prev;
     float h_right = t_next - t;
+    vec2 ms_uv = vec2(0.0f);
+    if (multiple_scattering) ms_uv = get_multiple_scattering_uv(atmosphere, h_t, mu_s_t);
     vec4 weighted = vec4(0.0f);
     vec4 integrand = vec4(0.0f);
-    if (sunlit || with_fog) {
+    vec4 ms_integrand = vec4(0.0f);
+    if (sunlit || with_fog || multiple_scattering) {
       for (int k = 0; k < ATMOSPHERE_BAND_COUNT; ++k) {
+        vec4 ms = vec4(0.0f);
+        if (multiple_scattering) ms = get_multiple_scattering(multiple_scattering_texture, k, ms_uv);
         vec4 band_weighted;
         vec4 band_integrand;
+        vec4 band_ms_integrand;
         get_view_march_band_radiance(u_atmosphere.bands[k], transmittance_texture, k, shadow_march,
                                      rho, column, sun_uv, sun_sides, sun_column, fog_sun_column,
-                                     phases, h_left, h_right, with_fog, fog_columns, band_weighted,
-                                     band_integrand);
+                                     phases, h_left, h_right, with_fog, fog_columns,
+                                     multiple_scattering, ms, band_weighted, band_integrand,
+                                     band_ms_integrand);
         weighted += vec4(get_band_radiance_rgb(u_atmosphere.colours[k], band_weighted), 0.0f);
         integrand += vec4(get_band_radiance_rgb(u_atmosphere.colours[k], band_integrand), 0.0f);
+        if (multiple_scattering) {
+          ms_integrand +=
+              vec4(get_band_radiance_rgb(u_atmosphere.colours[k], band_ms_integrand), 0.0f);
+        }
       }
     }
     sum += weighted;
     if (simpson) {
       if (i % 2 == 1) {
-        pending += integrand * (h_left / 3.0f);
+        pending += (integrand + ms_integrand) * (h_left / 3.0f);
       } else {
         // A node on the shadow's edge ends a pair on one side and starts one on
-        // the other: each sees its integrand on its own side only (zero in the
-        // shadow), as the base rule does.
-        pending += integrand * (-h_left / 6.0f * sun_sides.x);
+        // the other: each sees the sunlight on its own side only (zero in the
+        // shadow), as the base rule does; the light scattered before is smooth
+        // across the edge.
+        pending += (integrand * sun_sides.x + ms_integrand) * (-h_left / 6.0f);
         bool fog_thin =
             (fog_columns.y - pair_fog_column) * u_atmosphere.fog.max_extinction <= kSimpsonMaxFogOpticalDepth;
         if (i > 0 && fog_thin) sum += pending;
-        pending = integrand * (-h_right / 6.0f * sun_sides.y);
+        pending = (integrand * sun_sides.y + ms_integrand) * (-h_right / 6.0f);
         pair_fog_column = fog_columns.y;
       }
     }

@@ -84,6 +84,11 @@ struct AtmosphereParameters {
   int transmittance_width;
   int transmittance_height;
   int band_count;  // bands in use, [1, kMaxBands]
+  // The multiple-scattering table's size in texels (multiple_scattering.glsl).
+  int multiple_scattering_width;
+  int multiple_scattering_height;
+  int unused0;
+  int unused1;
 };
 
 // The fog (atmosphere/fog.h), wavelength-independent part; its spectra are in
@@ -189,6 +194,12 @@ struct ViewParameters {
   int sky_view_width;
   int sky_view_height;
   int aerial_volume_slice;  // the slice a build pass of the volume renders
+  // 1: light scattered more than once, from the multiple-scattering table
+  // (multiple_scattering.glsl); 0: single scattering only.
+  int multiple_scattering;
+  int unused0;
+  int unused1;
+  int unused2;
 };
 
 // The two blocks, u_atmosphere (AtmosphereUniforms) and u_view (ViewParameters),

@@ -11,6 +11,9 @@
 layout(std140) uniform AtmosphereBlock { AtmosphereUniforms u_atmosphere; };
 layout(std140) uniform ViewBlock { ViewParameters u_view; };
 uniform sampler2DArray u_transmittance;
+// The multiple-scattering table (multiple_scattering.glsl), one layer of
+// Psi_ms per band, for the passes that march.
+uniform sampler2DArray u_multiple_scattering;
 // The sky-view table (sky_view.glsl), one layer, for the sky pass that looks it
 // up.
 uniform sampler2D u_sky_view;

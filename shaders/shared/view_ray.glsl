@@ -86,6 +86,7 @@ vec3 get_sun_disk_radiance_rgb(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) tra
 // the ground and the sun disk (as the view asks for them), both seen through the
 // atmosphere and the fog; linear sRGB, cd m^-2.
 vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
+    IN(sampler2DArray) multiple_scattering_texture,
                       IN(ViewRay) ray) {
   bool sun_disk = u_view.sun_disk != 0 && ray.nu >= cos(u_atmosphere.atmosphere.sun_angular_radius);
   vec3 rgb = vec3(0.0f);
@@ -104,7 +105,7 @@ vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittanc
   float distance =
       distance_to_nearest_atmosphere_boundary(u_atmosphere.atmosphere, ray.r, ray.mu, meets_ground);
   ViewMarchColumns columns;
-  rgb = march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray, distance, columns);
+  rgb = march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, multiple_scattering_texture, ray, distance, columns);
   // The ground (one sun lookup per band at the ground point) and the sun disk,
   // both attenuated by the march's transmittance along the whole ray.
   bool ground = u_view.ground != 0 && meets_ground;
@@ -156,11 +157,12 @@ float get_view_ray_end(ATMOSPHERE_UNIFORMS_PARAMS IN(ViewRay) ray) {
 // `ray` (in the atmosphere): a scene point's colour C behind it becomes
 // transmittance * C + inscatter (linear sRGB, cd m^-2).
 void march_aerial_segment(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
+    IN(sampler2DArray) multiple_scattering_texture,
                           IN(ViewRay) ray, float segment_length, OUT(vec3) inscatter,
                           OUT(vec3) transmittance) {
   ViewMarchColumns columns;
   inscatter =
-      march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray, segment_length, columns);
+      march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, multiple_scattering_texture, ray, segment_length, columns);
   transmittance = vec3(0.0f);
   for (int k = 0; k < ATMOSPHERE_BAND_COUNT; ++k) {
     transmittance += get_band_transmittance_rgb(
@@ -173,13 +175,14 @@ void march_aerial_segment(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmit
 // a scene point at `distance` (m) from it along `ray`. The segment ends where
 // the ray meets the ground or leaves the atmosphere, if that is nearer.
 void march_aerial_perspective(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
+    IN(sampler2DArray) multiple_scattering_texture,
                               IN(ViewRay) ray, float distance, OUT(vec3) inscatter,
                               OUT(vec3) transmittance) {
   inscatter = vec3(0.0f);
   transmittance = vec3(1.0f);
   float end = get_view_ray_end(ATMOSPHERE_UNIFORMS_ARGS ray);
   if (ray.in_atmosphere && distance > ray.offset) {
-    march_aerial_segment(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray,
+    march_aerial_segment(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, multiple_scattering_texture, ray,
                          min(distance, end) - ray.offset, inscatter, transmittance);
   }
 }
@@ -203,12 +206,13 @@ void apply_gl_fog(ATMOSPHERE_UNIFORMS_PARAMS float distance, float forward_cosin
 // (apply_gl_fog). Without ATMOSPHERE_AERIAL_PERSPECTIVE, T = 1 and S = 0 before
 // the GL fog.
 void get_aerial_perspective(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
+    IN(sampler2DArray) multiple_scattering_texture,
                             IN(ViewRay) ray, float distance, float forward_cosine,
                             OUT(vec3) inscatter, OUT(vec3) transmittance) {
   inscatter = vec3(0.0f);
   transmittance = vec3(1.0f);
   if (ATMOSPHERE_AERIAL_PERSPECTIVE) {
-    march_aerial_perspective(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray, distance,
+    march_aerial_perspective(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, multiple_scattering_texture, ray, distance,
                              inscatter, transmittance);
   }
   apply_gl_fog(ATMOSPHERE_UNIFORMS_ARGS distance, forward_cosine, inscatter, transmittance);

@@ -125,7 +125,9 @@ vec4 compute_sun_disk_radiance(IN(AtmosphereParameters) atmosphere, IN(Atmospher
                                    atmosphere, transmittance_texture, layer, r, mu));
 }
 
-// The passes' march (march_view_ray) with the view's quadrature along the
+// The passes' march (march_view_ray, single scattering: the view's
+// multiple_scattering must be 0, so the table stands in for the unread
+// multiple-scattering table) with the view's quadrature along the
 // ray from (r, altitude h, mu) over [0, ray_length], as radiance and the
 // transmittance of band 0. With the lane-selecting colours of
 // tests/support/shader_test_functions.h's lane_uniforms (one band, each lane
@@ -146,7 +148,8 @@ void compute_single_scattering_marched(ATMOSPHERE_UNIFORMS_PARAMS
   ray.offset = 0.0f;
   ray.in_atmosphere = true;
   ViewMarchColumns columns;
-  vec3 l = march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, ray, ray_length, columns);
+  vec3 l = march_view_ray(ATMOSPHERE_UNIFORMS_ARGS transmittance_texture, transmittance_texture, ray,
+                          ray_length, columns);
   radiance = vec4(l.x, l.y, l.z, 0.0f);
   transmittance = get_view_march_transmittance(u_atmosphere.bands[0], columns);
 }
@@ -268,10 +271,10 @@ vec4 evaluate_test_function(ATMOSPHERE_UNIFORMS_PARAMS int f, IN(sampler2DArray)
   }
   ViewRay ray;
   get_test_view_ray(u_atmosphere.atmosphere, r, mu, mu_s, nu, ray);
-  if (f == 20) return vec4(get_sky_radiance(ATMOSPHERE_UNIFORMS_ARGS table, ray), 0.0f);
+  if (f == 20) return vec4(get_sky_radiance(ATMOSPHERE_UNIFORMS_ARGS table, table, ray), 0.0f);
   vec3 inscatter;
   vec3 transmittance;
-  get_aerial_perspective(ATMOSPHERE_UNIFORMS_ARGS table, ray, d, 1.0f, inscatter, transmittance);
+  get_aerial_perspective(ATMOSPHERE_UNIFORMS_ARGS table, table, ray, d, 1.0f, inscatter, transmittance);
   return f == 21 ? vec4(inscatter, 0.0f) : vec4(transmittance, 0.0f);
 }
 

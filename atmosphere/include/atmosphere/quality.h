@@ -86,6 +86,17 @@ struct QualitySettings {
   int aerial_volume_depth = 32;
   int aerial_volume_samples = 16;
   double aerial_volume_max_distance_m = 0.0;
+  // The multiple-scattering table (Hillaire 2020; DrawOptions and
+  // CompositeOptions::multiple_scattering turn it on): texels of the sun's
+  // zenith cosine and of altitude, [2, 256]; directions per texel, zenith
+  // cosines [1, 64] times azimuths over half the circle [1, 64] (the mirror
+  // half comes free); march nodes along each direction, [2, 256]. Built on
+  // the GPU when the atmosphere changes.
+  int multiple_scattering_width = 32;
+  int multiple_scattering_height = 32;
+  int multiple_scattering_zenith_directions = 8;
+  int multiple_scattering_azimuth_directions = 4;
+  int multiple_scattering_samples = 20;
 };
 
 // Checks every knob; the message names the field, its value and the valid range.

@@ -205,6 +205,10 @@ struct DrawOptions {
   int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
   bool sun_disk = true;
   bool ground = true;
+  // Light scattered more than once (the multiple-scattering table, quality.h),
+  // or single scattering only (as the reference integrator computes it). The
+  // programs are built for one setting: changing it rebuilds them.
+  bool multiple_scattering = true;
 };
 
 // What the composite does, and the quadrature of its march from the camera to
@@ -219,6 +223,7 @@ struct CompositeOptions {
   // Intervals along each view ray, [1, 1024], placed as DrawOptions::view_samples.
   int view_samples = 32;
   int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
+  bool multiple_scattering = true;  // as DrawOptions::multiple_scattering
 };
 
 // How the renderer builds its tables on the GPU. The two paths compute the
@@ -233,7 +238,8 @@ struct RendererOptions {
   // The texture units (0-based) the renderer binds its tables on while
   // drawing: texture_unit (the transmittance table), texture_unit + 1 (the
   // sky-view table, or the composite's scene texture), texture_unit + 2 and + 3
-  // (the aerial-perspective volume).
+  // (the aerial-perspective volume), texture_unit + 4 (the multiple-scattering
+  // table).
   int texture_unit = 0;
   // The uniform buffer binding points the renderer binds its atmosphere and
   // view blocks to (this and the next).
@@ -249,6 +255,9 @@ struct RenderReport {
   bool program_built = false;         // a pass's program was compiled and linked
   bool table_built = false;           // the transmittance table was rebuilt (on the GPU)
   bool table_compute_shader = false;  // ... by compute shaders (else by fragment-shader passes)
+  // The multiple-scattering table was rebuilt (the atmosphere changed, and a
+  // draw asked for multiple scattering).
+  bool multiple_scattering_built = false;
   bool colour_fit_built = false;      // the RGB mode's colour weights were refitted (rgb_weights.h)
   bool uniforms_uploaded = false;     // the atmosphere's uniform buffer was re-sent
   bool drawn = false;                 // the sky pass ran
@@ -270,6 +279,8 @@ struct RenderReport {
   // default size: bench_gpu_tables).
   double table_build_ms = 0.0;
   double colour_fit_ms = 0.0;  // wall time of the last colour fit
+  // CPU time of the last multiple-scattering table build (issuing its passes).
+  double multiple_scattering_build_ms = 0.0;
   int table_mu_size = 0;
   int table_r_size = 0;
   int bands = 0;  // texture layers (4 wavelengths each)

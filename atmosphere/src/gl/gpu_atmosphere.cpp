@@ -1,6 +1,7 @@
 #include "gl/gpu_atmosphere.h"
 
 #include <chrono>
+#include <cstring>
 #include <string>
 
 #include "atmosphere/colour.h"
@@ -83,6 +84,8 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
     shape.samples = quality.transmittance_samples;
     uniforms_ =
         make_atmosphere_uniforms(params, wavelengths, xyz_weights, shape.width, shape.height);
+    uniforms_.atmosphere.multiple_scattering_width = quality.multiple_scattering_width;
+    uniforms_.atmosphere.multiple_scattering_height = quality.multiple_scattering_height;
     {
       GlStateScope scope(gl_, uniform_upload_state());
       upload_buffer(gl_, atmosphere_buffer_.get(), &uniforms_, sizeof uniforms_);
@@ -122,6 +125,52 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
   return {};
 }
 
+Status GpuAtmosphere::update_multiple_scattering(const QualitySettings& quality,
+                                                RenderReport& report) {
+  if (!table_) return Error{"atmosphere renderer: the multiple-scattering table needs the atmosphere"};
+  MultipleScatteringShape shape;
+  shape.bands = table_->shape().bands;
+  shape.width = quality.multiple_scattering_width;
+  shape.height = quality.multiple_scattering_height;
+  shape.zenith_directions = quality.multiple_scattering_zenith_directions;
+  shape.azimuth_directions = quality.multiple_scattering_azimuth_directions;
+  shape.samples = quality.multiple_scattering_samples;
+  shape.fog_medium = uniforms_.fog.mode == shader::kFogMedium;
+  // The key: the block as the table reads it, then the shape.
+  shader::AtmosphereUniforms read = uniforms_;
+  read.fog = shader::FogParameters{};
+  if (shape.fog_medium) {
+    read.fog.mode = shader::kFogMedium;
+    read.fog.profile = uniforms_.fog.profile;
+  }
+  for (shader::BandColour& c : read.colours) c = shader::BandColour{};
+  const int fields[] = {shape.bands,
+                        shape.width,
+                        shape.height,
+                        shape.zenith_directions,
+                        shape.azimuth_directions,
+                        shape.samples,
+                        shape.fog_medium ? 1 : 0};
+  std::vector<unsigned char> key(sizeof read + sizeof fields);
+  std::memcpy(key.data(), &read, sizeof read);
+  std::memcpy(key.data() + sizeof read, fields, sizeof fields);
+  if (!multiple_scattering_ || multiple_scattering_->shape() != shape) {
+    multiple_scattering_.reset();
+    multiple_scattering_key_.clear();
+    Result<MultipleScatteringPass> created = MultipleScatteringPass::create(gl_, bindings(), shape);
+    if (!created) return Error{created.message()};
+    multiple_scattering_.emplace(std::move(created).value());
+    report.program_built = true;
+  }
+  if (key == multiple_scattering_key_) return {};
+  const auto begin = std::chrono::steady_clock::now();
+  multiple_scattering_->build(atmosphere_buffer_.get(), table_->texture(), sampler_.get());
+  report.multiple_scattering_built = true;
+  report.multiple_scattering_build_ms = milliseconds_since(begin);
+  multiple_scattering_key_ = std::move(key);
+  return {};
+}
+
 void GpuAtmosphere::upload_view(const shader::ViewParameters& view) const {
   GlStateScope scope(gl_, uniform_upload_state());
   upload_buffer(gl_, view_buffer_.get(), &view, sizeof view);
@@ -139,6 +188,10 @@ void GpuAtmosphere::bind() const {
   gl_.ActiveTexture(GL_TEXTURE0 + unit);
   gl_.BindTexture(GL_TEXTURE_2D_ARRAY, table_ ? table_->texture() : 0);
   gl_.BindSampler(unit, sampler_.get());
+  const auto ms_unit = static_cast<GLuint>(bindings().multiple_scattering_unit());
+  gl_.ActiveTexture(GL_TEXTURE0 + ms_unit);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, multiple_scattering_ ? multiple_scattering_->texture() : 0);
+  gl_.BindSampler(ms_unit, sampler_.get());
   const auto binding = static_cast<GLuint>(options_.uniform_buffer_binding);
   gl_.BindBufferBase(GL_UNIFORM_BUFFER, binding, atmosphere_buffer_.get());
   gl_.BindBufferBase(GL_UNIFORM_BUFFER, binding + 1, view_buffer_.get());

@@ -19,6 +19,7 @@
 #include "gl/core/gl_objects.h"
 #include "gl/core/gl_state.h"
 #include "gl/passes/colour_fit_pass.h"
+#include "gl/passes/multiple_scattering_pass.h"
 #include "gl/passes/transmittance_table_pass.h"
 #include "shader_types.h"
 
@@ -36,15 +37,27 @@ class GpuAtmosphere {
   Status update(const AtmosphereParams& params, const ColourSettings& colour,
                 const QualitySettings& quality, bool changed, RenderReport& report);
 
+  // Brings the multiple-scattering table up to date for the atmosphere of the
+  // last update() (built only when the atmosphere block or the table's quality
+  // changed since it was last built), and says so in `report`. Called by the
+  // draws that ask for multiple scattering, so that a renderer that never
+  // does never builds it. The caller's GL state is restored.
+  Status update_multiple_scattering(const QualitySettings& quality, RenderReport& report);
+
   // Uploads one draw's view block (the uniform upload state of renderer.h).
   void upload_view(const shader::ViewParameters& view) const;
 
-  // Binds the table (and its sampler) to the texture unit and the blocks to
+  // Binds the transmittance table and the multiple-scattering table (with
+  // their sampler) to their texture units (PassBindings) and the blocks to
   // their binding points; the caller has declared that state.
   void bind() const;
 
   // The table as last built (null before the first update).
   const TransmittanceTablePass* table() const { return table_ ? &*table_ : nullptr; }
+  // The multiple-scattering table as last built (null before the first build).
+  const MultipleScatteringPass* multiple_scattering() const {
+    return multiple_scattering_ ? &*multiple_scattering_ : nullptr;
+  }
   // The RGB mode's colour fit on the GPU (null before its first fit).
   const ColourFitPass* colour_fit() const { return colour_fit_ ? &*colour_fit_ : nullptr; }
   // The atmosphere block as last uploaded.
@@ -63,6 +76,10 @@ class GpuAtmosphere {
   std::string fit_key_;
   std::vector<glm::dvec3> fit_weights_;
   std::optional<ColourFitPass> colour_fit_;  // the fit's GPU pass, made on the first fit
+  std::optional<MultipleScatteringPass> multiple_scattering_;
+  // What multiple_scattering_ holds: the atmosphere block (without the GL fog
+  // modes and the colour weights, which it does not depend on) and its shape.
+  std::vector<unsigned char> multiple_scattering_key_;
   GlName sampler_;
   GlName atmosphere_buffer_;
   shader::AtmosphereUniforms uniforms_{};

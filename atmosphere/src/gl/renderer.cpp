@@ -56,6 +56,9 @@ std::string RenderReport::summary() const {
   } else {
     s << "skipped (unchanged)";
   }
+  if (multiple_scattering_built) {
+    s << "; multiple-scattering table: rebuilt (" << multiple_scattering_build_ms << " ms)";
+  }
   if (colour_fit_built) s << "; colour fit: rebuilt (" << colour_fit_ms << " ms)";
   s << "; program: " << (program_built ? "rebuilt" : "skipped");
   s << "; uniforms: " << (uniforms_uploaded ? "uploaded" : "skipped");
@@ -203,6 +206,7 @@ void set_draw_options(shader::ViewParameters& v, const DrawOptions& options) {
   v.shadow_march = options.shadow == ShadowMode::kShadowMarch ? 1 : 0;
   v.sun_disk = options.sun_disk ? 1 : 0;
   v.ground = options.ground ? 1 : 0;
+  v.multiple_scattering = options.multiple_scattering ? 1 : 0;
   v.output_mode = shader_output(options.output);
   v.exposure = static_cast<float>(options.exposure);
 }
@@ -214,6 +218,7 @@ void set_composite_options(shader::ViewParameters& v, const CompositeOptions& op
   v.shadow_march = options.shadow == ShadowMode::kShadowMarch ? 1 : 0;
   v.output_mode = shader::kOutputLinear;
   v.aerial_perspective = options.aerial_perspective ? 1 : 0;
+  v.multiple_scattering = options.multiple_scattering ? 1 : 0;
   v.scene_depth = scene == SceneDepth::kDistanceTexture  ? shader::kSceneDistance
                   : depth == DepthConvention::kReversedZ ? shader::kSceneDepthReversed
                                                          : shader::kSceneDepthStandard;
@@ -281,8 +286,9 @@ struct SkyRenderer::Impl {
 
   // Brings the GPU atmosphere up to date, and builds the sky pass (and, with
   // `composite_pass`, the composite) if it does not exist yet.
-  gl::PassVariant base_variant() const {
+  gl::PassVariant base_variant(const shader::ViewParameters& v) const {
     gl::PassVariant variant;
+    variant.multiple_scattering = v.multiple_scattering != 0;
     variant.bands = band_count(static_cast<int>(colour.wavelengths_nm.size()));
     variant.rayleigh = params.rayleigh.has_value();
     variant.mie = params.mie.has_value();
@@ -292,11 +298,15 @@ struct SkyRenderer::Impl {
   }
 
   // Brings the GPU atmosphere (the transmittance table and the atmosphere
-  // block) up to date.
-  Status update_atmosphere() {
+  // block, and the multiple-scattering table for a view `v` that asks for it)
+  // up to date.
+  Status update_atmosphere(const shader::ViewParameters* v = nullptr) {
     if (!atmosphere) atmosphere = std::make_unique<gl::GpuAtmosphere>(gl, options);
     if (!vertex_array) vertex_array = gl::make_vertex_array(gl);
     if (Status s = atmosphere->update(params, colour, quality, changed, report); !s) return s;
+    if (v != nullptr && v->multiple_scattering != 0) {
+      if (Status s = atmosphere->update_multiple_scattering(quality, report); !s) return s;
+    }
     if (report.uniforms_uploaded) {
       shader::AtmosphereUniforms lit = without_gl_fog(atmosphere->uniforms());
       if (std::memcmp(&lit, &lit_uniforms, sizeof lit) != 0) {
@@ -360,7 +370,7 @@ struct SkyRenderer::Impl {
     key.mu_s = static_cast<float>(sun_zenith_cosine(v));
     key.ground = v.ground;
     key.atmosphere_version = atmosphere_version;
-    gl::PassVariant variant = base_variant();
+    gl::PassVariant variant = base_variant(v);
     if (!sky_view || sky_view->variant() != variant ||
         sky_view->width() != quality.sky_view_width ||
         sky_view->height() != quality.sky_view_height) {
@@ -383,6 +393,7 @@ struct SkyRenderer::Impl {
     build.view_samples = quality.sky_view_samples;
     build.shadow_samples = 1;
     build.ground = v.ground;
+    build.multiple_scattering = v.multiple_scattering;
     build.sky_view_width = quality.sky_view_width;
     build.sky_view_height = quality.sky_view_height;
     build.sky_view_frame = sun_disk.frame;
@@ -411,12 +422,12 @@ struct SkyRenderer::Impl {
   Status draw_sky(shader::ViewParameters view, const DrawTarget& target,
                   const DrawOptions& draw_options, GLenum depth_func) {
     const bool table = uses_sky_view(view, draw_options);
-    gl::PassVariant variant = base_variant();
+    gl::PassVariant variant = base_variant(view);
     variant.camera_model = view.camera_model;
     variant.sky_view_table = table;
     variant.output_mode = view.output_mode;
     if (Status s = ensure_pass(sky, variant); !s) return s;
-    if (Status s = update_atmosphere(); !s) return s;
+    if (Status s = update_atmosphere(&view); !s) return s;
     if (table) {
       if (Status s = update_sky_view(view); !s) return s;
       view.sky_view_width = quality.sky_view_width;
@@ -490,7 +501,7 @@ struct SkyRenderer::Impl {
                                static_cast<float>(q.aerial_volume_height));
     build.view_samples = q.aerial_volume_samples;
     build.aerial_volume_slice = 0;
-    gl::PassVariant variant = base_variant();
+    gl::PassVariant variant = base_variant(v);
     variant.camera_model = v.camera_model;
     if (!aerial_volume || aerial_volume->variant() != variant ||
         aerial_volume->width() != q.aerial_volume_width ||
@@ -522,12 +533,12 @@ struct SkyRenderer::Impl {
       return {};
     }
     const bool volume = uses_aerial_volume(view);
-    gl::PassVariant variant = base_variant();
+    gl::PassVariant variant = base_variant(view);
     variant.camera_model = view.camera_model;
     variant.aerial_perspective = view.aerial_perspective != 0;
     variant.aerial_volume = volume;
     if (Status s = ensure_pass(composite, variant); !s) return s;
-    if (Status s = update_atmosphere(); !s) return s;
+    if (Status s = update_atmosphere(&view); !s) return s;
     if (volume) {
       if (Status s = update_aerial_volume(view); !s) return s;
     }
@@ -620,6 +631,19 @@ Status SkyRenderer::set_quality(const QualitySettings& quality) {
                           q.transmittance_samples == quality.transmittance_samples;
   if (!same_table) m.changed = true;
   if (q.sky_view_samples != quality.sky_view_samples) m.sky_view_key = {};
+  const bool same_multiple_scattering =
+      q.multiple_scattering_width == quality.multiple_scattering_width &&
+      q.multiple_scattering_height == quality.multiple_scattering_height &&
+      q.multiple_scattering_zenith_directions == quality.multiple_scattering_zenith_directions &&
+      q.multiple_scattering_azimuth_directions == quality.multiple_scattering_azimuth_directions &&
+      q.multiple_scattering_samples == quality.multiple_scattering_samples;
+  if (!same_multiple_scattering) {
+    // The block carries the table's size, and the tables built from the old
+    // one are out of date.
+    m.changed = true;
+    m.sky_view_key = {};
+    m.aerial_volume_key.clear();
+  }
   m.quality = quality;
   return {};
 }
@@ -628,10 +652,12 @@ Status SkyRenderer::prepare() {
   Impl& m = *impl_;
   m.begin_report();
   // The programs of an engine's camera; a draw with another builds its own.
-  gl::PassVariant variant = m.base_variant();
+  shader::ViewParameters v{};
+  set_draw_options(v, DrawOptions{});
+  gl::PassVariant variant = m.base_variant(v);
   variant.camera_model = shader::kCameraMatrices;
   if (Status s = m.ensure_pass(m.sky, variant); !s) return s;
-  return m.update_atmosphere();
+  return m.update_atmosphere(&v);
 }
 
 Status SkyRenderer::draw(const SkyView& view, const DrawTarget& target,

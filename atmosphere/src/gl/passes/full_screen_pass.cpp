@@ -35,6 +35,7 @@ std::vector<std::string> PassVariant::defines() const {
           std::string("ATMOSPHERE_MIE ") + flag(mie),
           std::string("ATMOSPHERE_OZONE ") + flag(ozone),
           std::string("ATMOSPHERE_FOG_MEDIUM ") + flag(fog_medium),
+          std::string("ATMOSPHERE_MULTIPLE_SCATTERING ") + flag(multiple_scattering),
           std::string("ATMOSPHERE_AERIAL_PERSPECTIVE ") + flag(aerial_perspective),
           std::string("ATMOSPHERE_AERIAL_VOLUME ") + flag(aerial_volume),
           std::string("ATMOSPHERE_SKY_VIEW_TABLE ") + flag(sky_view_table),
@@ -54,6 +55,7 @@ std::string PassVariant::describe() const {
       "bands " + std::to_string(bands) + ", media " + (media.empty() ? "none" : media) +
       ", camera " + (camera_model >= 0 && camera_model < 4 ? kCameras[camera_model] : "?") +
       ", output " + (output_mode >= 0 && output_mode < 3 ? kOutputs[output_mode] : "?");
+  text += multiple_scattering ? ", multiple scattering" : ", single scattering";
   if (sky_view_table) text += ", sky-view table";
   if (!aerial_perspective) text += ", no aerial perspective";
   if (aerial_volume) text += ", aerial-perspective volume";
@@ -119,8 +121,10 @@ Result<GlName> build_compute_pass_program(const GlApi& gl, const std::string& co
 Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
                                          const PassVariant& variant, const PassBindings& bindings,
                                          const std::vector<std::pair<std::string, int>>& samplers) {
+  std::vector<std::pair<std::string, int>> all = samplers;
+  all.emplace_back("u_multiple_scattering", bindings.multiple_scattering_unit());
   return build_pass_program(gl, "fullscreen.vert.glsl", fragment_name, variant.defines(), bindings,
-                            samplers);
+                            all);
 }
 
 GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vector<int> units,
@@ -131,6 +135,7 @@ GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vec
   d.framebuffers = true;
   d.viewport = true;
   d.texture_units = std::move(units);
+  d.texture_units.push_back(bindings.multiple_scattering_unit());
   d.uniform_binding_first = bindings.uniform_binding;
   d.uniform_binding_count = 2;
   d.raster = true;

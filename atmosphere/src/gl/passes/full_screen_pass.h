@@ -21,14 +21,17 @@ namespace atmosphere::gl {
 struct PassBindings {
   int texture_unit = 0;
   int uniform_binding = 0;
+  // The unit of the multiple-scattering table, which every pass that marches
+  // reads beside the transmittance table (renderer.h: the renderer's units).
+  int multiple_scattering_unit() const { return texture_unit + 4; }
 };
 
 // What a pass's program is compiled for (the shared source's compile-time
 // ATMOSPHERE_BANDS, ATMOSPHERE_RAYLEIGH, ATMOSPHERE_MIE, ATMOSPHERE_OZONE,
-// ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_AERIAL_PERSPECTIVE, ATMOSPHERE_AERIAL_VOLUME,
+// ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_MULTIPLE_SCATTERING, ATMOSPHERE_AERIAL_PERSPECTIVE, ATMOSPHERE_AERIAL_VOLUME,
 // ATMOSPHERE_SKY_VIEW_TABLE, ATMOSPHERE_CAMERA_MODEL and ATMOSPHERE_OUTPUT_MODE):
 // the number of bands of wavelengths, which media are present, whether the fog
-// medium is on, whether the composite has aerial perspective and whether it
+// medium is on, whether the march adds the multiple-scattering table, whether the composite has aerial perspective and whether it
 // looks it up in the aerial-perspective volume (else marches), whether the sky
 // pass looks the sky up in the sky-view table, the camera model and the output.
 struct PassVariant {
@@ -37,6 +40,7 @@ struct PassVariant {
   bool mie = true;
   bool ozone = true;
   bool fog_medium = false;
+  bool multiple_scattering = false;
   bool aerial_perspective = true;
   bool aerial_volume = false;
   bool sky_view_table = false;
@@ -69,7 +73,8 @@ Result<GlName> build_compute_pass_program(const GlApi& gl, const std::string& co
                                           const std::vector<std::pair<std::string, int>>& units);
 
 // Builds the program of `fragment_name` (an embedded shader) for `variant`;
-// `samplers` names its sampler uniforms and the units they read. An error carries the
+// `samplers` names its sampler uniforms and the units they read, besides
+// u_multiple_scattering, which reads bindings.multiple_scattering_unit(). An error carries the
 // compiler's log, or names a uniform block whose size differs from its C++
 // twin (shaders/shared/params.glsl's layout rule broken).
 Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fragment_name,
@@ -77,7 +82,7 @@ Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fra
                                          const std::vector<std::pair<std::string, int>>& samplers);
 
 // The state a full-screen pass changes: program, vertex array, framebuffers,
-// viewport, the texture `units`, the two uniform bindings, the raster state,
+// viewport, the texture `units` and the multiple-scattering table's unit, the two uniform bindings, the raster state,
 // the depth function and mask, and (`blend`) the blend functions.
 GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vector<int> units,
                                           bool blend);

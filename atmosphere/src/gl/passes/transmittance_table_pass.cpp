@@ -68,6 +68,11 @@ Result<TransmittanceTablePass> TransmittanceTablePass::create(
   pass.bindings_ = bindings;
   pass.path_ = path;
   pass.shape_ = shape;
+  const TableSize size{shape.width, shape.height, shape.bands};
+  const std::string what = "the transmittance table (" + shape_text(shape) + ")";
+  Result<GlName> texture = make_table_texture(gl, bindings.texture_unit, size, what);
+  if (!texture) return Error{texture.message()};
+  pass.texture_ = std::move(texture).value();
   const std::vector<std::string> defines = table_defines(shape);
   if (path == TablePath::kCompute) {
     Result<GlName> program = build_compute_pass_program(
@@ -75,67 +80,12 @@ Result<TransmittanceTablePass> TransmittanceTablePass::create(
     if (!program) return Error{program.message()};
     pass.compute_program_ = std::move(program).value();
   } else {
-    GLint max_draw_buffers = 1;
-    GLint max_attachments = 1;
-    gl.GetIntegerv(GL_MAX_DRAW_BUFFERS, &max_draw_buffers);
-    gl.GetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &max_attachments);
-    const int per_draw = std::clamp(std::min(max_draw_buffers, max_attachments), 1, 8);
-    for (int first = 0; first < shape.bands; first += per_draw) {
-      Draw draw;
-      draw.first = first;
-      draw.count = std::min(per_draw, shape.bands - first);
-      std::vector<std::string> draw_defines = defines;
-      draw_defines.push_back("ATMOSPHERE_TABLE_FIRST_BAND " + std::to_string(draw.first));
-      draw_defines.push_back("ATMOSPHERE_TABLE_OUTPUTS " + std::to_string(draw.count));
-      Result<GlName> program = build_pass_program(
-          gl, "table.vert.glsl", "transmittance_table.frag.glsl", draw_defines, bindings, {});
-      if (!program) return Error{program.message()};
-      draw.program = std::move(program).value();
-      draw.framebuffer = make_framebuffer(gl);
-      pass.draws_.push_back(std::move(draw));
-    }
-    pass.vertex_array_ = make_vertex_array(gl);
+    Result<LayeredTableDraws> draws = LayeredTableDraws::create(
+        gl, bindings, pass.texture_.get(), size, "transmittance_table.frag.glsl", defines, {}, what);
+    if (!draws) return Error{draws.message()};
+    pass.draws_.emplace(std::move(draws).value());
   }
-
-  pass.texture_ = make_texture(gl);
-  GlStateDeclaration declared;
-  declared.texture_units = {bindings.texture_unit};
-  declared.unpack = true;  // a null pointer reads a bound pixel-unpack buffer
-  declared.framebuffers = true;
-  GlStateScope scope(gl, declared);
-  set_default_unpack_state(gl);
-  gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + bindings.texture_unit));
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, pass.texture_.get());
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 0);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
-  gl.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA32F, shape.width, shape.height, shape.bands, 0,
-                GL_RGBA, GL_FLOAT, nullptr);
-  for (const Draw& draw : pass.draws_) {
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, draw.framebuffer.get());
-    std::vector<GLenum> buffers;
-    for (int k = 0; k < draw.count; ++k) {
-      const auto attachment = static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + k);
-      gl.FramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, attachment, pass.texture_.get(), 0,
-                                 draw.first + k);
-      buffers.push_back(attachment);
-    }
-    gl.DrawBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
-    const GLenum status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-      return Error{
-          "atmosphere renderer: the transmittance table's framebuffer is incomplete (status 0x" +
-          std::to_string(status) + ")"};
-    }
-  }
-  if (Status s =
-          check_gl_errors(gl, "creating the transmittance table (" + shape_text(shape) + ")");
-      !s) {
-    return Error{s.message()};
-  }
+  if (Status s = check_gl_errors(gl, "creating " + what); !s) return Error{s.message()};
   return pass;
 }
 
@@ -159,15 +109,7 @@ void TransmittanceTablePass::build(GLuint atmosphere_buffer) const {
     gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
     return;
   }
-  GlStateDeclaration declared = full_screen_pass_state(bindings_, {}, false);
-  declared.uniform_binding_count = 1;
-  GlStateScope scope(gl, declared);
-  for (const Draw& draw : draws_) {
-    begin_full_screen_pass(gl, draw.framebuffer.get(), {0, 0, shape_.width, shape_.height},
-                           draw.program.get(), vertex_array_.get());
-    gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, atmosphere_buffer);
-    draw_full_screen_triangle(gl);
-  }
+  draws_->run({}, [&] { gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, atmosphere_buffer); });
 }
 
 TransmittanceTable TransmittanceTablePass::read() const {
@@ -176,18 +118,8 @@ TransmittanceTable TransmittanceTablePass::read() const {
   table.width = shape_.width;
   table.height = shape_.height;
   table.layers = shape_.bands;
-  table.data.assign(static_cast<std::size_t>(shape_.width) *
-                        static_cast<std::size_t>(shape_.height) *
-                        static_cast<std::size_t>(shape_.bands) * 4,
-                    0.0f);
-  GlStateDeclaration declared;
-  declared.texture_units = {bindings_.texture_unit};
-  declared.pack = true;
-  GlStateScope scope(gl, declared);
-  set_default_pack_state(gl);
-  gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + bindings_.texture_unit));
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, texture_.get());
-  gl.GetTexImage(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA, GL_FLOAT, table.data.data());
+  table.data = read_table_texture(gl, bindings_.texture_unit, texture_.get(),
+                                  {shape_.width, shape_.height, shape_.bands});
   return table;
 }
 

@@ -14,6 +14,7 @@
 //    up to GL_MAX_DRAW_BUFFERS (at least 8) layers per draw.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "atmosphere/renderer.h"
@@ -22,6 +23,7 @@
 #include "gl/core/gl_objects.h"
 #include "gl/core/gl_state.h"
 #include "gl/passes/full_screen_pass.h"
+#include "gl/passes/layered_table.h"
 #include "transmittance_table.h"
 
 namespace atmosphere::gl {
@@ -73,22 +75,13 @@ class TransmittanceTablePass {
 
  private:
   TransmittanceTablePass() = default;
-  // One draw of the fragment path: its program writes layers [first, first +
-  // count) through `framebuffer`.
-  struct Draw {
-    int first = 0;
-    int count = 0;
-    GlName program;
-    GlName framebuffer;
-  };
   const GlApi* gl_ = nullptr;
   PassBindings bindings_;
   TablePath path_ = TablePath::kFragment;
   TransmittanceTableShape shape_;
   GlName texture_;
-  GlName vertex_array_;
   GlName compute_program_;
-  std::vector<Draw> draws_;
+  std::optional<LayeredTableDraws> draws_;  // the fragment path
 };
 
 }  // namespace atmosphere::gl

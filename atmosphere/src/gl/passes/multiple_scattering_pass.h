@@ -1,0 +1,67 @@
+// The multiple-scattering table (shaders/shared/multiple_scattering.glsl)
+// built on the GPU when the atmosphere changes: full-screen triangles of
+// multiple_scattering_table.frag.glsl into a GL_TEXTURE_2D_ARRAY of RGBA32F
+// (one layer of Psi_ms per band, width texels of the sun's zenith cosine by
+// height texels of altitude), reading the transmittance table. Every OpenGL
+// 3.3 context runs it (the table is small: no compute path).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "atmosphere/result.h"
+#include "gl/core/gl_api.h"
+#include "gl/core/gl_objects.h"
+#include "gl/passes/full_screen_pass.h"
+#include "gl/passes/layered_table.h"
+
+namespace atmosphere::gl {
+
+// What a table is built for (QualitySettings' multiple_scattering_* knobs).
+struct MultipleScatteringShape {
+  int bands = 1;  // layers
+  int width = 0;
+  int height = 0;
+  int zenith_directions = 0;
+  int azimuth_directions = 0;
+  int samples = 0;
+  bool fog_medium = false;  // the fog medium scatters too
+  bool operator==(const MultipleScatteringShape& o) const {
+    return bands == o.bands && width == o.width && height == o.height &&
+           zenith_directions == o.zenith_directions &&
+           azimuth_directions == o.azimuth_directions && samples == o.samples &&
+           fog_medium == o.fog_medium;
+  }
+  bool operator!=(const MultipleScatteringShape& o) const { return !(*this == o); }
+};
+
+class MultipleScatteringPass {
+ public:
+  // The programs and the texture for `shape`; the table reads the
+  // transmittance table on bindings.texture_unit and is created through unit
+  // bindings.multiple_scattering_unit().
+  static Result<MultipleScatteringPass> create(const GlApi& gl, const PassBindings& bindings,
+                                               const MultipleScatteringShape& shape);
+
+  // Builds every layer from the atmosphere block in `atmosphere_buffer` (its
+  // multiple_scattering_width and _height this table's size) and the
+  // transmittance table `transmittance` with `sampler`. The caller's GL state
+  // is restored.
+  void build(GLuint atmosphere_buffer, GLuint transmittance, GLuint sampler) const;
+
+  // The table's texels (for tests: it waits for the GPU), layer by layer.
+  std::vector<float> read() const;
+
+  GLuint texture() const { return texture_.get(); }
+  const MultipleScatteringShape& shape() const { return shape_; }
+
+ private:
+  MultipleScatteringPass() = default;
+  const GlApi* gl_ = nullptr;
+  PassBindings bindings_;
+  MultipleScatteringShape shape_;
+  GlName texture_;
+  std::optional<LayeredTableDraws> draws_;
+};
+
+}  // namespace atmosphere::gl

@@ -1,0 +1,25 @@
+#version 330 core
+// Builds layers ATMOSPHERE_TABLE_FIRST_BAND .. + ATMOSPHERE_TABLE_OUTPUTS - 1
+// of the multiple-scattering table (multiple_scattering.glsl), one per draw
+// buffer: each texel's Psi_ms with ATMOSPHERE_MS_ZENITH_DIRECTIONS x
+// ATMOSPHERE_MS_AZIMUTH_DIRECTIONS directions of ATMOSPHERE_MS_SAMPLES nodes
+// each, the sunlight from the transmittance table (the CPU build's maths,
+// multiple_scattering_table.cpp).
+#include "multiple_scattering.glsl"
+#include "uniforms.glsl"
+
+layout(location = 0) out vec4 psi[ATMOSPHERE_TABLE_OUTPUTS];
+
+void main() {
+  AtmosphereParameters atmosphere = u_atmosphere.atmosphere;
+  float h;
+  float mu_s;
+  get_multiple_scattering_texel_h_mu_s(atmosphere, gl_FragCoord.xy, h, mu_s);
+  for (int k = 0; k < ATMOSPHERE_TABLE_OUTPUTS; ++k) {
+    int layer = ATMOSPHERE_TABLE_FIRST_BAND + k;
+    psi[k] = compute_multiple_scattering(
+        atmosphere, u_atmosphere.fog, u_atmosphere.bands[layer], u_transmittance, layer, h, mu_s,
+        ATMOSPHERE_MS_ZENITH_DIRECTIONS, ATMOSPHERE_MS_AZIMUTH_DIRECTIONS, ATMOSPHERE_MS_SAMPLES,
+        ATMOSPHERE_FOG_MEDIUM);
+  }
+}

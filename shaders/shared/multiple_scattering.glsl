@@ -1,0 +1,162 @@
+// multiple_scattering.glsl -- the multiple-scattering table: light scattered
+// more than once, in Hillaire 2020's approximation ("A Scalable and Production
+// Ready Sky and Atmosphere Rendering Technique", section 5.5), built once per
+// atmosphere and looked up at every node of the view march.
+// Rules of the shared source: see geometry.glsl.
+//
+// What a texel holds. At a point x (altitude h, sun zenith cosine mu_s), let
+// L_1(x, w) be the single-scattered radiance (and the directly lit ground)
+// arriving along w, computed with an isotropic phase function p_u = 1 / (4 pi)
+// for the sunlight. Then
+//   L_2(x) = p_u integral_sphere L_1(x, w) dw      (the second order's source
+//                                                     per unit scattering)
+//   f_ms(x) = p_u integral_sphere integral_ray T(x, y) sigma_s(y) dt dw
+// where f_ms is the fraction of light scattered isotropically at x that is
+// scattered again before it leaves the atmosphere. Assuming the light around x
+// is like the light at x, each further order is f_ms times the one before, and
+// the orders from the second on sum to the geometric series
+//   Psi_ms(x) = L_2(x) / (1 - f_ms(x))   (W m^-2 sr^-1 nm^-1).
+// The march adds sigma_s(x) Psi_ms(x) (isotropic) to the in-scattering at every
+// node, in the planet's shadow too: light that has scattered once reaches it.
+// The assumption is what makes it cheap and what makes it err: in dense haze,
+// at high albedo and at low sun the light around x differs from x's, and the
+// ground's reflection is not in f_ms (README: multiple scattering, measured
+// against the path tracer).
+//
+// Mapping. u = 0.5 + 0.5 mu_s over [-1, 1] (the light field changes smoothly
+// with the sun, below the horizon too); v = sqrt(h / thickness), which spends
+// the rows where the densities, and so sigma_s Psi_ms, are largest. Texel
+// centres on the unit range's ends, as transmittance.glsl's.
+//
+// The quadrature (per texel): mu_count x phi_count directions, uniform in mu
+// and in the azimuth from the sun over [0, pi] (the radiance field is mirror
+// symmetric about the plane of the zenith and the sun, so that half stands for
+// the whole sphere), each marched with `samples` midpoint nodes crowded toward
+// the ray's lowest point (as the transmittance table's quadrature), the
+// sunlight's transmittance from the transmittance table.
+#ifndef ATMOSPHERE_MULTIPLE_SCATTERING_GLSL
+#define ATMOSPHERE_MULTIPLE_SCATTERING_GLSL
+
+#include "fog.glsl"
+#include "transmittance.glsl"
+
+// The series 1 / (1 - f_ms) is capped at this many times the second order:
+// f_ms approaches 1 only in a thick non-absorbing fog, where the approximation
+// means nothing anyway, and the cap keeps the table finite there.
+const float kMaxMultipleScatteringGain = 100.0f;
+
+vec2 get_multiple_scattering_uv(IN(AtmosphereParameters) atmosphere, float h, float mu_s) {
+  float x_mu_s = clamp(0.5f + 0.5f * mu_s, 0.0f, 1.0f);
+  float x_h = sqrt(clamp(h / (atmosphere.top_radius - atmosphere.bottom_radius), 0.0f, 1.0f));
+  return vec2(get_texture_coord_from_unit_range(x_mu_s, atmosphere.multiple_scattering_width),
+              get_texture_coord_from_unit_range(x_h, atmosphere.multiple_scattering_height));
+}
+
+// The altitude (m) and the sun's zenith cosine of the texel whose centre is
+// `texel_centre` texels from the table's corner (gl_FragCoord.xy).
+void get_multiple_scattering_texel_h_mu_s(IN(AtmosphereParameters) atmosphere,
+                                          vec2 texel_centre, OUT(float) h, OUT(float) mu_s) {
+  float x_mu_s =
+      (texel_centre.x - 0.5f) / float(max(atmosphere.multiple_scattering_width - 1, 1));
+  float x_h = (texel_centre.y - 0.5f) / float(max(atmosphere.multiple_scattering_height - 1, 1));
+  mu_s = clamp_cosine(2.0f * x_mu_s - 1.0f);
+  h = (atmosphere.top_radius - atmosphere.bottom_radius) * x_h * x_h;
+}
+
+// One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above);
+// `with_fog`: the fog medium scatters too, at its plain density (as a shadow
+// ray sees it).
+vec4 compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogParameters) fog,
+                                 IN(AtmosphereBand) band, IN(sampler2DArray) transmittance_texture,
+                                 int layer, float h, float mu_s, int mu_count, int phi_count,
+                                 int samples, bool with_fog) {
+  float r = atmosphere.bottom_radius + h;
+  float sin_s = safe_sqrt(1.0f - mu_s * mu_s);
+  vec4 second_order = vec4(0.0f);
+  vec4 transfer = vec4(0.0f);
+  for (int i = 0; i < mu_count; ++i) {
+    float mu = clamp_cosine(-1.0f + (float(i) + 0.5f) * 2.0f / float(mu_count));
+    float sin_mu = safe_sqrt(1.0f - mu * mu);
+    bool ground = ray_intersects_ground(atmosphere, r, mu);
+    float length = distance_to_nearest_atmosphere_boundary(atmosphere, r, mu, ground);
+    // The nodes: midpoints in s of t = t_p -+ l s^2 on the parts before and after
+    // the perigee t_p (a ray that meets the ground has its perigee beyond it).
+    float t_p = clamp(-r * mu, 0.0f, length);
+    // (samples >= 2, so each part that exists gets a node.)
+    int near_count = t_p > 0.0f ? (t_p < length ? samples / 2 : samples) : 0;
+    int far_count = samples - near_count;
+    for (int j = 0; j < phi_count; ++j) {
+      float phi = (float(j) + 0.5f) * kPi / float(phi_count);
+      float nu = clamp_cosine(mu * mu_s + sin_mu * sin_s * cos(phi));
+      vec4 tau = vec4(0.0f);
+      vec4 sunlit_scattering = vec4(0.0f);
+      vec4 scattering_sum = vec4(0.0f);
+      for (int k = 0; k < samples; ++k) {
+        bool near = k < near_count;
+        float s = near ? 1.0f - (float(k) + 0.5f) / float(near_count)
+                       : (float(k - near_count) + 0.5f) / float(max(far_count, 1));
+        float part = near ? t_p : length - t_p;
+        float t = near ? t_p - part * s * s : t_p + part * s * s;
+        float dt = 2.0f * part * s / float(near ? near_count : max(far_count, 1));
+        float r_t = clamp_radius(atmosphere, radius_at_distance(r, mu, t));
+        float h_t = max(altitude_at_distance(h, r, mu, t), 0.0f);
+        vec3 rho = get_densities(atmosphere, h_t);
+        float rho_fog = with_fog ? get_profile_density(fog.profile, h_t) : 0.0f;
+        vec4 extinction = get_extinction(band, rho) + band.fog_extinction * rho_fog;
+        vec4 scattering = band.rayleigh_scattering * rho.x + band.mie_scattering * rho.y +
+                          band.fog_scattering * rho_fog;
+        vec4 view = exp(-(tau + 0.5f * dt * extinction));
+        tau += dt * extinction;
+        float mu_s_t = cosine_at_distance(r, mu_s, nu, t, r_t);
+        float visible = get_sun_visible_fraction(atmosphere, r_t, mu_s_t);
+        vec4 sun = vec4(0.0f);
+        if (visible > 0.0f) {
+          vec4 tau_sun = get_optical_depth_to_top_atmosphere_boundary(
+              atmosphere, transmittance_texture, layer, r_t, mu_s_t);
+          if (with_fog) {
+            tau_sun += band.fog_extinction *
+                       get_fog_column(fog.profile, r_t, h_t, mu_s_t,
+                                      distance_to_top_atmosphere_boundary(atmosphere, r_t, mu_s_t));
+          }
+          sun = exp(-tau_sun) * visible;
+        }
+        sunlit_scattering += view * scattering * sun * dt;
+        scattering_sum += view * scattering * dt;
+      }
+      vec4 l = band.solar_irradiance * sunlit_scattering * isotropic_phase_function();
+      if (ground) {
+        float bottom = atmosphere.bottom_radius;
+        float mu_s_ground = cosine_at_distance(r, mu_s, nu, length, bottom);
+        float visible = get_sun_visible_fraction(atmosphere, bottom, mu_s_ground);
+        if (visible > 0.0f) {
+          vec4 tau_sun = get_optical_depth_to_top_atmosphere_boundary(
+              atmosphere, transmittance_texture, layer, bottom, mu_s_ground);
+          if (with_fog) {
+            tau_sun += band.fog_extinction *
+                       get_fog_column(
+                           fog.profile, bottom, 0.0f, mu_s_ground,
+                           distance_to_top_atmosphere_boundary(atmosphere, bottom, mu_s_ground));
+          }
+          l += exp(-tau) * band.ground_albedo * (1.0f / kPi) * band.solar_irradiance *
+               exp(-tau_sun) * (visible * max(mu_s_ground, 0.0f));
+        }
+      }
+      second_order += l;
+      transfer += scattering_sum;
+    }
+  }
+  // p_u times the sphere's integral: each direction stands for 4 pi / (mu_count
+  // 2 phi_count) sr, twice (its mirror image), so p_u integral = sum / count.
+  float directions = float(mu_count * phi_count);
+  vec4 f_ms = transfer / directions;
+  return (second_order / directions) /
+         max(vec4(1.0f) - f_ms, vec4(1.0f / kMaxMultipleScatteringGain));
+}
+
+// One band's Psi_ms at altitude h (m) for the sun at zenith cosine mu_s, from
+// the table; uv from get_multiple_scattering_uv (per node, for every band).
+vec4 get_multiple_scattering(IN(sampler2DArray) multiple_scattering_texture, int layer, vec2 uv) {
+  return texture(multiple_scattering_texture, vec3(uv, float(layer)));
+}
+
+#endif  // ATMOSPHERE_MULTIPLE_SCATTERING_GLSL
