@@ -14,6 +14,7 @@
 #include "atmosphere/geometry.h"
 #include "atmosphere/phase.h"
 #include "atmosphere/units.h"
+#include "fog_window.h"
 #include "path_quadrature.h"
 
 namespace atmosphere {
@@ -34,10 +35,6 @@ namespace {
 double mie_phase(const MieMedium& mie, double nu) {
   return mie.phase_model == MiePhaseModel::kCornetteShanks ? cornette_shanks_phase(mie.g, nu)
                                                            : henyey_greenstein_phase(mie.g, nu);
-}
-
-const FogParams* fog_medium(const AtmosphereParams& params) {
-  return params.fog && params.fog->mode == FogMode::kMedium ? &*params.fog : nullptr;
 }
 
 // The GL fog factor (OpenGL 2.1, section 3.10) in double precision, clamped to
@@ -78,74 +75,6 @@ std::optional<ColumnDensity> sun_column(const AtmosphereParams& params, const gl
   return column_density(params, r, mu_s, distance_to_top(r, mu_s, params.top_radius_m), samples);
 }
 
-// The fog's column density (m) along the view ray from distance t0 to t (m),
-// by the physics layer's brute-force quadrature with `samples` nodes.
-double fog_column(const AtmosphereParams& params, const glm::dvec3& position, const glm::dvec3& dir,
-                  double t0, double t, int samples, Counters& counters) {
-  if (!(t > t0)) return 0.0;
-  const glm::dvec3 x0 = position + t0 * dir;
-  const double r0 = glm::length(x0);
-  counters.view += static_cast<std::uint64_t>(samples);
-  return column_density(params, r0, clamp_cosine(glm::dot(x0, dir) / r0), t - t0, samples).fog_m;
-}
-
-// Where a view ray sees the fog medium: [begin_m, end_m] along it (m from the
-// camera), empty unless end_m > begin_m.
-struct FogWindow {
-  double begin_m = 0.0;
-  double end_m = 0.0;
-};
-
-// The fog window of the view ray over the atmosphere segment `segment`, needed
-// only up to `needed_m` (a shorter scene segment skips the root-find when it ends
-// before the fog begins; otherwise the cutoff is that of the whole ray, so that a
-// scene segment sees exactly the fog that the sky ray sees).
-FogWindow fog_window(const AtmosphereParams& params, const glm::dvec3& position,
-                     const glm::dvec3& dir, const AtmosphereSegment& segment, double needed_m,
-                     int samples, Counters& counters) {
-  const FogParams* fog = fog_medium(params);
-  if (!fog) return {};
-  const double cutoff_column_m = fog_cutoff_column_m(*fog);
-  if (!(cutoff_column_m > 0.0)) return {};
-  const double begin = std::max(fog->start_distance_m, segment.start_m);
-  if (!(std::min(segment.end_m, needed_m) > begin)) return {};
-  if (std::isinf(cutoff_column_m)) return {begin, segment.end_m};
-  const auto column = [&](double t) {
-    return fog_column(params, position, dir, begin, t, samples, counters);
-  };
-  const double whole = column(segment.end_m);
-  if (whole <= cutoff_column_m) return {begin, segment.end_m};
-  // Root of column(t) = cutoff in (begin, end): column is increasing with the
-  // fog's density as its derivative, so Newton's method converges fast where the
-  // density is smooth; a step that leaves the bracket or fails to halve the one
-  // before it falls back to bisection, which bounds the iterations whatever the
-  // profile (Numerical Recipes' rtsafe). It stops once the column matches the
-  // cutoff to the rounding of its n-term sum, or the bracket is a few ulps wide.
-  const double column_tolerance = samples * DBL_EPSILON * cutoff_column_m;
-  double lo = begin, hi = segment.end_m;
-  double t = begin + (hi - begin) * (cutoff_column_m / whole);
-  double step = hi - lo;
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const double c = column(t);
-    if (std::abs(c - cutoff_column_m) <= column_tolerance) break;
-    (c < cutoff_column_m ? lo : hi) = t;
-    if (hi - lo <= 4.0 * DBL_EPSILON * hi) break;
-    const double rho =
-        density(fog->density, glm::length(position + t * dir) - params.bottom_radius_m);
-    const double newton = rho > 0.0 ? (cutoff_column_m - c) / rho : 0.0;
-    const double previous_step = step;
-    if (rho > 0.0 && t + newton > lo && t + newton < hi &&
-        std::abs(newton) < 0.5 * std::abs(previous_step)) {
-      step = newton;
-      t += newton;
-    } else {
-      step = 0.5 * (hi - lo);
-      t = lo + step;
-    }
-  }
-  return {begin, t};
-}
-
 // A part of a view ray, [start_m, end_m] from the camera, inside or outside the
 // fog window and inside or outside the planet's shadow: the integrand is smooth
 // on each part.
@@ -180,8 +109,8 @@ RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
   if (segment) {
     const double end = std::min(segment->end_m, max_distance_m);
     result.meets_ground = segment->meets_ground && !(max_distance_m < segment->end_m);
-    const FogWindow window =
-        fog_window(params, position, dir, *segment, end, options.view_samples, counters);
+    const detail::FogWindow window = detail::fog_window(params, position, dir, *segment, end,
+                                                        options.view_samples, counters.view);
     // The sunlight switches off where the ray enters the planet's shadow and on
     // where it leaves it: a step in the integrand (by the grazing shadow ray's
     // transmittance, e^-3 of the sun's at 680 nm) that the nodes must not
@@ -213,7 +142,7 @@ RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
     thread_local std::vector<detail::PathNode> nodes;
     const double rayleigh_phase_value = rayleigh_phase(nu);
     const double mie_phase_value = params.mie ? mie_phase(*params.mie, nu) : 0.0;
-    const FogParams* fog = fog_medium(params);
+    const FogParams* fog = detail::fog_medium(params);
     const double fog_phase_value = fog ? henyey_greenstein_phase(fog->g, nu) : 0.0;
     ColumnDensity to_camera;  // column density from the camera to the current node
     for (size_t p = 0; p < piece_count; ++p) {
