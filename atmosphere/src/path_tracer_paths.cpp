@@ -171,6 +171,7 @@ class Walker {
   // Follows the path from its `order`-th vertex `v` (a collision or the
   // ground) with throughput `beta` until it ends.
   void walk(Vertex v, double beta, int order) {
+    beta_first_ = beta;
     for (;;) {
       glm::dvec3 next;
       if (v.event == Event::kGround) {
@@ -244,14 +245,22 @@ class Walker {
   }
 
   // Russian roulette before the path goes on to its (order + 1)-th vertex, from
-  // the third vertex on: survival with q = min(1, beta), beta /= q (unbiased).
+  // the third vertex on: survival with probability q, then beta /= q (unbiased).
+  // q = min(0.95, beta / beta_1), beta_1 the branch's weight at its first vertex
+  // (T or 1 - T): the path's own losses (albedos) since then end it early, and a
+  // fixed 5% per vertex ends long paths in a conservative medium (a white
+  // ground, thick fog). A q of beta itself would survive a forced collision of
+  // weight 1 - T = 0.9997 (a horizon at 440 nm) with that probability and
+  // inflate it to 1: unbiased, but its rare kills leave a few hundred samples'
+  // standard error far too small.
   bool roulette(int order, double& beta) {
     if (order < 2) return true;
-    const double q = std::min(1.0, beta);
-    if (rng_.uniform() >= q) return false;
+    const double q = std::min(kMaxSurvival, beta / beta_first_);
+    if (!(rng_.uniform() < q)) return false;
     beta /= q;
     return true;
   }
+  static constexpr double kMaxSurvival = 0.95;
 
   // Delta tracking from x along unit w to the ground or the top, under the
   // majorant of the extinction over the segment's altitude range (the fog at its
@@ -311,6 +320,7 @@ class Walker {
   double* out_;
   size_t recorded_;
   int max_orders_;
+  double beta_first_ = 1.0;
 };
 
 }  // namespace

@@ -27,8 +27,9 @@
 //    by next-event estimation (albedo / pi E mu_s T_sun), then a cosine-weighted
 //    bounce with throughput *= albedo.
 //  - A path leaving through the top adds throughput * ambient_radiance.
-//  - Russian roulette, after the second scattering event on, survives with
-//    q = min(1, throughput) and divides by q: unbiased.
+//  - Russian roulette, from the third vertex on, survives with probability
+//    q = min(0.95, throughput / the branch's weight at its first vertex) and
+//    divides the throughput by q: unbiased.
 //
 // Scattering orders. The vertices of a path are its scattering events (in the
 // medium or on the ground) and, last, the top of the atmosphere if it escapes.
