@@ -120,6 +120,58 @@ Result<Size> parse_size(const std::string& text, const std::string& flag) {
   return Size{static_cast<int>(width), static_cast<int>(height)};
 }
 
+Result<ScatteringChoice> parse_scattering_choice(const std::string* orders,
+                                                 const std::string* samples,
+                                                 const std::string* seed) {
+  ScatteringChoice choice;
+  // Decimal digits only, at most 19 of them (below 2^63).
+  const auto integer = [](const std::string& text) -> std::optional<unsigned long long> {
+    if (!all_digits(text) || text.size() > 19) return std::nullopt;
+    return std::strtoull(text.c_str(), nullptr, 10);
+  };
+  if (orders) {
+    const auto n = integer(*orders);
+    if (*orders == "all") {
+      choice.max_orders = 0;
+    } else if (!n || *n < 1 || *n > 1000000) {
+      return Error{"--scattering-orders: '" + *orders +
+                   "' is not valid; valid: 1 (single scattering, the reference integrator), "
+                   "N in 2..1000000 (the path tracer, orders 1..N) or all (the path tracer, "
+                   "every order)"};
+    } else {
+      choice.max_orders = static_cast<int>(*n);
+    }
+  }
+  if (!choice.path_traced()) {
+    for (const auto& [flag, given] : {std::pair{"--samples", samples}, {"--seed", seed}}) {
+      if (given) {
+        return Error{std::string(flag) +
+                     " is for the path tracer: it needs --scattering-orders N (N >= 2) or "
+                     "all; with --scattering-orders 1 the reference integrator is exact "
+                     "(no samples, no seed)"};
+      }
+    }
+  }
+  if (samples) {
+    const auto n = integer(*samples);
+    if (!n || *n < 2 || *n > static_cast<unsigned long long>(kMaxPathSamples)) {
+      return Error{"--samples: '" + *samples + "' is not valid; valid: an integer in 2.." +
+                   std::to_string(kMaxPathSamples) +
+                   " (paths per wavelength per view ray; 2 at least for the standard error)"};
+    }
+    choice.samples = static_cast<int>(*n);
+  }
+  if (seed) {
+    const auto n = integer(*seed);
+    if (!n) {
+      return Error{"--seed: '" + *seed +
+                   "' is not valid; valid: a non-negative decimal integer below 10^19"};
+    }
+    choice.seed = *n;
+  }
+  return choice;
+}
+
 Result<std::vector<double>> parse_wavelength_list(const std::string& text,
                                                   const std::string& flag) {
   const std::string valid =

@@ -3,6 +3,7 @@
 // checks whose messages name the flag, its value and what is valid.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <glm/vec3.hpp>
 #include <string>
@@ -50,6 +51,23 @@ atmosphere::Result<Size> parse_size(const std::string& text, const std::string& 
 // increasing, at least one.
 atmosphere::Result<std::vector<double>> parse_wavelength_list(const std::string& text,
                                                               const std::string& flag);
+
+// The path tracer's flags, shared by probe and render: --scattering-orders
+// N|all (1: the single-scattering reference integrator; N > 1 or all: the path
+// tracer, orders 1..N or every order), --samples N (paths per wavelength per
+// view ray) and --seed S. Each is parsed strictly (decimal digits only).
+struct ScatteringChoice {
+  int max_orders = 1;  // 0: every order
+  int samples = 256;
+  std::uint64_t seed = 1;
+  bool path_traced() const { return max_orders != 1; }
+};
+constexpr int kMaxPathSamples = 1 << 24;
+// The flags as given (nullptr: not given); the message names the flag and what
+// is valid, and --samples or --seed with --scattering-orders 1 is an error.
+atmosphere::Result<ScatteringChoice> parse_scattering_choice(const std::string* orders,
+                                                             const std::string* samples,
+                                                             const std::string* seed);
 
 // "R,G,B": exactly three comma-separated finite numbers, each >= 0 (a linear sRGB
 // colour in cd m^-2).

@@ -1,16 +1,20 @@
-// `atmosphere-render probe`: one view ray through the reference integrator,
-// printed as one JSON object on stdout; with --distance, also the segment to a
+// `atmosphere-render probe`: one view ray through the reference integrator
+// (or, with --scattering-orders N > 1 or all, the path tracer for its
+// radiance), printed as one JSON object on stdout; with --distance, also the segment to a
 // scene point on that ray (aerial perspective, fog) and the point composited.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "atmosphere/camera.h"
 #include "atmosphere/colour.h"
+#include "atmosphere/path_tracer.h"
 #include "atmosphere/reference.h"
 #include "atmosphere/spectrum.h"
 #include "atmosphere/units.h"
@@ -31,6 +35,9 @@ struct ProbeArgs {
   int shadow_samples = atmosphere::ReferenceOptions{}.shadow_samples;
   double distance_m = 0.0;   // the scene point's distance along the view ray (with --distance)
   std::string scene_colour;  // "R,G,B", linear sRGB in cd m^-2 (default black)
+  std::string scattering_orders = "1";
+  std::string samples;
+  std::string seed;
 };
 
 // A GL fog mode (not the medium, which is part of every trace) is on.
@@ -67,6 +74,19 @@ int run_probe(CLI::App& app, ProbeArgs& args) {
     scene_colour = *colour;
   }
 
+  const auto given = [&](const char* flag, const std::string& value) {
+    return app.count(flag) > 0 ? &value : nullptr;
+  };
+  const auto scattering =
+      parse_scattering_choice(given("--scattering-orders", args.scattering_orders),
+                              given("--samples", args.samples), given("--seed", args.seed));
+  if (!scattering) return usage(scattering.message());
+  if (scattering->path_traced() && scene) {
+    return usage(
+        "--distance is for --scattering-orders 1 (the reference integrator's aerial "
+        "perspective); the path tracer traces whole view rays only");
+  }
+
   atmosphere::ReferenceOptions options;
   if (app.count("--wavelengths") > 0) {
     auto list = parse_wavelength_list(args.wavelengths, "--wavelengths");
@@ -93,13 +113,39 @@ int run_probe(CLI::App& app, ProbeArgs& args) {
   const atmosphere::ReferenceIntegrator integrator(*params, options);
   const atmosphere::RayResult ray = integrator.trace(position, direction, sun);
 
-  const glm::dvec3 xyz = atmosphere::spectrum_to_xyz(integrator.xyz_weights(), ray.radiance);
+  std::optional<atmosphere::PathTracedRay> traced;
+  if (scattering->path_traced()) {
+    atmosphere::PathTracerOptions pt;
+    pt.wavelengths_nm = options.wavelengths_nm;
+    pt.samples = scattering->samples;
+    pt.seed = scattering->seed;
+    pt.max_orders = scattering->max_orders;
+    pt.recorded_orders = scattering->max_orders > 0 ? std::min(scattering->max_orders, 16) : 4;
+    pt.view_samples = options.view_samples;
+    pt.shadow_samples = options.shadow_samples;
+    pt.sun_disk = false;
+    auto tracer = atmosphere::make_path_tracer(*params, pt);
+    if (!tracer) return usage(tracer.message());
+    traced = tracer->trace(position, direction, sun);
+  }
+  const std::vector<double>& radiance = traced ? traced->radiance : ray.radiance;
+  const glm::dvec3 xyz = atmosphere::spectrum_to_xyz(integrator.xyz_weights(), radiance);
   const glm::dvec3 rgb = atmosphere::xyz_to_linear_srgb(xyz);
   nlohmann::ordered_json out;
   out["wavelengths_nm"] = options.wavelengths_nm;
   out["optical_depth"] = ray.optical_depth;
   out["transmittance"] = ray.transmittance;
-  out["radiance"] = ray.radiance;
+  out["radiance"] = radiance;
+  if (traced) {
+    out["radiance_standard_error"] = traced->radiance_standard_error;
+    out["scattering_orders"] = scattering->max_orders == 0
+                                   ? nlohmann::ordered_json("all")
+                                   : nlohmann::ordered_json(scattering->max_orders);
+    out["samples"] = scattering->samples;
+    out["seed"] = scattering->seed;
+    out["radiance_by_order"] = traced->radiance_by_order;
+    out["standard_error_by_order"] = traced->standard_error_by_order;
+  }
   out["luminance_cd_m2"] = xyz.y;
   out["xyz"] = {xyz.x, xyz.y, xyz.z};
   out["srgb_linear"] = {rgb.r, rgb.g, rgb.b};
@@ -125,13 +171,19 @@ int run_probe(CLI::App& app, ProbeArgs& args) {
 
 Command add_probe_command(CLI::App& parent) {
   auto args = std::make_shared<ProbeArgs>();
-  CLI::App* app = parent.add_subcommand(
-      "probe", "Trace one view ray with the reference integrator and print one JSON object");
+  CLI::App* app =
+      parent.add_subcommand("probe",
+                            "Trace one view ray with the reference integrator (or the path tracer: "
+                            "--scattering-orders) and print one JSON object");
   app->footer(
       "Output keys: wavelengths_nm; optical_depth and transmittance along the view ray until\n"
       "it leaves the atmosphere or meets the ground; radiance (single scattering + ground,\n"
       "W m^-2 sr^-1 nm^-1, sun disk excluded); luminance_cd_m2; xyz and srgb_linear (cd m^-2);\n"
-      "meets_ground. With --distance, for the segment to that scene point:\n"
+      "meets_ground. With --scattering-orders N > 1 or all, radiance is path traced (every\n"
+      "order up to N, the Monte Carlo mean over --samples paths per wavelength) and the\n"
+      "output adds radiance_standard_error (per wavelength), scattering_orders, samples, seed,\n"
+      "radiance_by_order and standard_error_by_order ([order - 1][wavelength], orders 1..N\n"
+      "up to 16, or 1..4 for all). With --distance, for the segment to that scene point:\n"
       "aerial_transmittance and aerial_inscatter (W m^-2 sr^-1 nm^-1, per wavelength),\n"
       "composited_srgb_linear (the --scene-colour seen through it, cd m^-2) and, when the\n"
       "parameters' fog is a GL mode (linear, exp, exp2), fog_factor. Colour integrates the\n"
@@ -166,6 +218,18 @@ Command add_probe_command(CLI::App& parent) {
   app->add_option("--scene-colour", args->scene_colour,
                   "The scene point's colour R,G,B: linear sRGB, cd m^-2, each >= 0 "
                   "(default 0,0,0; needs --distance)");
+  app->add_option("--scattering-orders", args->scattering_orders,
+                  "1: single scattering by the reference integrator (exact quadrature); N >= 2 "
+                  "or all: the path tracer, orders 1..N or every order (Monte Carlo, with "
+                  "radiance_standard_error)")
+      ->capture_default_str();
+  app->add_option("--samples", args->samples,
+                  "Path tracer: paths per wavelength, 2.." + std::to_string(kMaxPathSamples) +
+                      " (default " + std::to_string(atmosphere::PathTracerOptions{}.samples) +
+                      "; needs --scattering-orders N >= 2 or all)");
+  app->add_option("--seed", args->seed,
+                  "Path tracer: the random seed, a non-negative integer (default 1; needs "
+                  "--scattering-orders N >= 2 or all)");
   return Command{app, [app, args] { return run_probe(*app, *args); }};
 }
 

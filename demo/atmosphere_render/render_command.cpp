@@ -132,32 +132,43 @@ bool ends_with_png(const std::string& path) {
   return ext == ".png";
 }
 
-// A progress bar on stderr, drawn only when stderr is a terminal.
+// A progress bar on stderr, drawn only when stderr is a terminal, with the
+// time left estimated from the pace so far.
 class ProgressBar {
  public:
-  ProgressBar() : enabled_(::isatty(STDERR_FILENO) != 0) {}
+  ProgressBar()
+      : enabled_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
   ~ProgressBar() { finish(); }
   void update(double fraction) {
     if (!enabled_) return;
-    const int percent = static_cast<int>(std::lround(100.0 * std::clamp(fraction, 0.0, 1.0)));
-    if (percent == last_percent_) return;
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    const int percent = static_cast<int>(std::lround(100.0 * fraction));
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const long eta = fraction > 0.0 ? std::lround(elapsed * (1.0 - fraction) / fraction) : -1;
+    if (percent == last_percent_ && eta == last_eta_) return;
     last_percent_ = percent;
+    last_eta_ = eta;
     constexpr int kWidth = 40;
     const int filled = percent * kWidth / 100;
-    std::fprintf(stderr, "\rrendering [%s%s] %3d%%", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), percent);
+    char left[32] = "ETA --:--";
+    if (eta >= 0) std::snprintf(left, sizeof left, "ETA %ld:%02ld", eta / 60, eta % 60);
+    std::fprintf(stderr, "\rrendering [%s%s] %3d%% %s   ", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), percent, left);
     std::fflush(stderr);
     drawn_ = true;
   }
   void finish() {
-    if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+    if (drawn_) std::fprintf(stderr, "\r%75s\r", "");
     drawn_ = false;
   }
 
  private:
   bool enabled_;
+  std::chrono::steady_clock::time_point start_;
   bool drawn_ = false;
   int last_percent_ = -1;
+  long last_eta_ = -2;
 };
 
 int run_render(CLI::App& app, RenderArgs& args) {
@@ -303,6 +314,9 @@ int run_render(CLI::App& app, RenderArgs& args) {
     return usage("--backend: unknown backend '" + args.backend +
                  "'; valid: " + join(backend_names));
   }
+  // The backend sees which kind of scene comes (the demo scene itself is made
+  // once the view is known, below).
+  options.scene.kind = demo ? RenderScene::Kind::kDemo : scene.kind;
   if (const atmosphere::Status s = backend->check_options(options); !s) {
     return usage(s.message());
   }
@@ -440,7 +454,7 @@ Command add_render_command(CLI::App& parent) {
   app->add_option("--backend", args->backend, backend_help)->capture_default_str();
   app->add_option("--wavelengths", args->wavelengths,
                   "Number of wavelengths, uniform over 360-830 nm (spectral backends; "
-                  "default: the backend's, 48 for the reference)");
+                  "default: the backend's, 48 for the reference, 16 for its path tracer)");
   app->add_option("-o,--output", args->output,
                   "Output file: .png (tone-mapped sRGB, 8-bit) or .pfm (linear sRGB, cd m^-2, "
                   "32-bit float)")
