@@ -276,6 +276,50 @@ TEST_F(CliProbe, TheFogSectionOfTheParametersIsUsed) {
   }
 }
 
+TEST_F(CliProbe, ScatteringOrdersOneIsTheReferenceIntegratorExactly) {
+  const std::string args = "--wavelengths 440,550,680 --view-samples 64 --shadow-samples 32";
+  const CommandResult plain = probe(args);
+  const CommandResult one = probe(args + " --scattering-orders 1");
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, plain.out);
+  EXPECT_EQ(plain.out.find("radiance_standard_error"), std::string::npos);
+}
+
+TEST_F(CliProbe, PathTracedProbeReportsItsStandardError) {
+  const std::string args =
+      "--wavelengths 440,550,680 --view-samples 64 --shadow-samples 32 --sun-zenith 30";
+  const json single = probe_json(args);
+  const json all = probe_json(args + " --scattering-orders all --samples 256 --seed 5");
+  expect_well_formed(all, 3);
+  ASSERT_TRUE(all.contains("radiance_standard_error"));
+  ASSERT_EQ(all["radiance_standard_error"].size(), 3u);
+  EXPECT_EQ(all["scattering_orders"], "all");
+  EXPECT_EQ(all["samples"], 256);
+  EXPECT_EQ(all["seed"], 5);
+  EXPECT_EQ(all["radiance_by_order"].size(), 4u);
+  // The transmittance is the reference's; multiple scattering adds light: the
+  // path-traced radiance exceeds the single-scattering one by more than 4
+  // standard errors at 440 nm (orders >= 2 are a quarter of it there).
+  EXPECT_EQ(all["transmittance"], single["transmittance"]);
+  for (size_t i = 0; i < 3; ++i) {
+    const double se = all["radiance_standard_error"][i];
+    EXPECT_GT(se, 0.0);
+    EXPECT_LT(se, 0.2 * double(all["radiance"][i]));
+  }
+  EXPECT_GT(double(all["radiance"][0]),
+            double(single["radiance"][0]) + 4.0 * double(all["radiance_standard_error"][0]));
+  // The same seed gives the same output; another seed another one.
+  EXPECT_EQ(probe(args + " --scattering-orders all --samples 256 --seed 5").out,
+            probe(args + " --scattering-orders all --samples 256 --seed 5").out);
+  const json other = probe_json(args + " --scattering-orders all --samples 256 --seed 6");
+  EXPECT_NE(other["radiance"], all["radiance"]);
+  // Orders 1..2 only: two orders reported.
+  const json two = probe_json(args + " --scattering-orders 2 --samples 64");
+  EXPECT_EQ(two["scattering_orders"], 2);
+  EXPECT_EQ(two["radiance_by_order"].size(), 2u);
+}
+
 TEST_F(CliProbe, BadInputExitsWith2) {
   {
     std::ofstream file(dir_ + "/typo.json");
@@ -306,6 +350,19 @@ TEST_F(CliProbe, BadInputExitsWith2) {
       {"--distance 10 --scene-colour 1,,3", "--scene-colour"},
       {"--distance 10 --scene-colour 1,2,inf", "--scene-colour"},
       {"--distance 10 --scene-colour ''", "--scene-colour"},
+      {"--scattering-orders 0", "--scattering-orders"},
+      {"--scattering-orders -2", "--scattering-orders"},
+      {"--scattering-orders abc", "--scattering-orders"},
+      {"--scattering-orders 2.5", "--scattering-orders"},
+      {"--scattering-orders all --samples 0", "--samples"},
+      {"--scattering-orders all --samples 1", "--samples"},
+      {"--scattering-orders all --samples -4", "--samples"},
+      {"--scattering-orders all --samples x", "--samples"},
+      {"--samples 16", "--scattering-orders"},
+      {"--scattering-orders 1 --seed 3", "--seed"},
+      {"--scattering-orders all --seed -1", "--seed"},
+      {"--scattering-orders all --seed abc", "--seed"},
+      {"--scattering-orders all --distance 10", "--distance"},
   };
   for (const auto& [args, message] : cases) {
     const CommandResult r = probe(args);

@@ -202,6 +202,14 @@ TEST_F(CliRender, UsageErrorsExitWith2AndWriteNothing) {
       {"--params " + shell_quote(out("missing.json")) + o, "missing.json"},
       {"-o " + shell_quote(out("sky.jpg")), ".pfm"},
       {"-o " + shell_quote(out("sky")), ".png"},
+      {"--backend reference --scattering-orders 0" + o, "--scattering-orders"},
+      {"--backend reference --scattering-orders many" + o, "--scattering-orders"},
+      {"--backend reference --samples 8" + o, "--samples"},
+      {"--backend reference --seed 8" + o, "--seed"},
+      {"--backend reference --scattering-orders all --samples -3" + o, "--samples"},
+      {"--backend reference --scattering-orders all --samples 1" + o, "--samples"},
+      {"--backend reference --scattering-orders all --scene-distance 100" + o,
+       "--scattering-orders"},
   };
   for (const BadInput& c : cases) {
     const CommandResult r = render(c.args);
@@ -210,6 +218,28 @@ TEST_F(CliRender, UsageErrorsExitWith2AndWriteNothing) {
     EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
   }
   EXPECT_EQ(entries(), (std::vector<std::string>{"broken.json", "typo.json"}));
+}
+
+TEST_F(CliRender, PathTracedReferenceIsDeterministicAndFinite) {
+  const std::string view =
+      "--backend reference --scattering-orders all --samples 4 --seed 2 --camera equirect "
+      "--size 8x4 --wavelengths 4 --view-samples 32 --shadow-samples 16";
+  std::string summary;
+  const atmosphere::Image a = render_pfm(view, "a", &summary);
+  EXPECT_NE(summary.find("path traced, orders all, 4 samples, seed 2"), std::string::npos)
+      << summary;
+  const atmosphere::Image b = render_pfm(view + " --threads 1", "b");
+  ASSERT_EQ(a.pixels.size(), 32u);
+  EXPECT_EQ(a.pixels, b.pixels);
+  for (const glm::vec4& p : a.pixels) {
+    for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite(p[c]));
+    EXPECT_GT(p.g, 0.0f);
+  }
+  const atmosphere::Image other = render_pfm(
+      "--backend reference --scattering-orders all --samples 4 --seed 3 --camera "
+      "equirect --size 8x4 --wavelengths 4 --view-samples 32 --shadow-samples 16",
+      "c");
+  EXPECT_NE(other.pixels, a.pixels);
 }
 
 TEST_F(CliRender, UnwritableOutputExitsWith1AndLeavesNothing) {
