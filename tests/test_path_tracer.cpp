@@ -61,8 +61,8 @@ constexpr double kSigmas = 4.0;
 // reference's radiance: within 4 standard errors plus both quadratures' error.
 // The path tracer holds each node's densities over its interval where the
 // reference takes the midpoint rule: both are second order on the same nodes,
-// so each is allowed the reference's Richardson estimate (Q_n - Q_2n) / 3 at
-// 2n nodes, (4/3) |Q_n - Q_2n| in all... twice that, for the two.
+// so each is allowed (4/3) |Q_n - Q_2n| (the Richardson estimate of the
+// reference's error at n nodes, with the path tracer at 2n), twice that in all.
 void expect_first_order_matches(const AtmosphereParams& params, const View& view) {
   constexpr int kNodes = 1024;
   ReferenceOptions ro;
