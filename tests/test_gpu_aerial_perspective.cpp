@@ -1,4 +1,5 @@
-// Aerial perspective on the GPU (the composite pass, default CompositeOptions,
+// Aerial perspective on the GPU (the composite pass, default CompositeOptions
+// but single scattering, as the reference,
 // 24-wavelength spectral mode) against the double-precision reference (48
 // wavelengths, default quadrature), on the test scene: every pixel's scene point
 // at a distance of 100 m, 1, 10 or 50 km along its view ray, of a grey linear
@@ -71,7 +72,8 @@ const std::vector<Row>& suite() {
                   return std::optional<ScenePoint>(ScenePoint{distance, kSceneColour});
                 });
             Result<Image> actual =
-                composite_distance_scene(renderer.value(), view, distance, kSceneColour);
+                composite_distance_scene(renderer.value(), view, distance, kSceneColour,
+                                     testing::single_scattering_composite());
             if (!actual) {
               ADD_FAILURE() << actual.message();
               return out;
@@ -136,7 +138,8 @@ TEST(GpuAerialPerspective, GlFogModesMeetTheTargets) {
               return std::optional<ScenePoint>(ScenePoint{distance, kSceneColour});
             });
         Result<Image> actual =
-            composite_distance_scene(renderer.value(), view, distance, kSceneColour);
+            composite_distance_scene(renderer.value(), view, distance, kSceneColour,
+                                     testing::single_scattering_composite());
         ASSERT_TRUE(actual.ok()) << actual.message();
         const ImageDifference d = compare_images(*actual, expected);
         char what[96];

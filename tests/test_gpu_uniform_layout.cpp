@@ -57,6 +57,10 @@ std::vector<Member> atmosphere_members() {
   m.push_back({b + "atmosphere.transmittance_width", offset(u, a.transmittance_width)});
   m.push_back({b + "atmosphere.transmittance_height", offset(u, a.transmittance_height)});
   m.push_back({b + "atmosphere.band_count", offset(u, a.band_count)});
+  m.push_back({b + "atmosphere.multiple_scattering_width",
+               offset(u, a.multiple_scattering_width)});
+  m.push_back({b + "atmosphere.multiple_scattering_height",
+               offset(u, a.multiple_scattering_height)});
   const sh::FogParameters& f = u.fog;
   m.push_back({b + "fog.mode", offset(u, f.mode)});
   m.push_back({b + "fog.distance", offset(u, f.distance)});
@@ -119,6 +123,10 @@ std::vector<Member> view_members() {
       {b + "near_depth", offset(v, v.near_depth)},
       {b + "far_depth", offset(v, v.far_depth)},
       {b + "aerial_perspective", offset(v, v.aerial_perspective)},
+      {b + "sky_view_width", offset(v, v.sky_view_width)},
+      {b + "sky_view_height", offset(v, v.sky_view_height)},
+      {b + "aerial_volume_slice", offset(v, v.aerial_volume_slice)},
+      {b + "multiple_scattering", offset(v, v.multiple_scattering)},
   };
 }
 

@@ -1,5 +1,6 @@
 // The GPU sky (OSMesa) against the double-precision reference integrator
-// (48 wavelengths, 256 view / 128 shadow samples) over the view suite:
+// (48 wavelengths, 256 view / 128 shadow samples), single scattering on both
+// sides (test_gpu_multiple_scattering.cpp has the rest), over the view suite:
 // sun elevation -4, 2, 10, 30, 60, 90 degrees; camera at 0 m, 1 km, 10 km, the top
 // of the atmosphere (60 km) and 100 km; fisheye (48x48) and equirect (64x32).
 // Mean and p99 relative luminance error and CIEDE2000 (tone-mapped so that the
@@ -58,8 +59,8 @@ const std::vector<Row>& suite() {
                          ? make_view(model, 48, 48, altitude, elevation, 30.0)
                          : make_view(model, 64, 32, altitude, elevation, 30.0);
           const Image ref = reference.render(row.view);
-          Result<Image> a = render_view(spectral.value(), row.view);
-          Result<Image> b = render_view(rgb.value(), row.view);
+          Result<Image> a = render_view(spectral.value(), row.view, testing::single_scattering_draw());
+          Result<Image> b = render_view(rgb.value(), row.view, testing::single_scattering_draw());
           if (!a || !b) {
             ADD_FAILURE() << a.message() << b.message();
             return out;

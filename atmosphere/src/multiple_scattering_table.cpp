@@ -27,7 +27,7 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
   uniforms.atmosphere.multiple_scattering_height = quality.multiple_scattering_height;
   MultipleScatteringTable table;
   table.width = quality.multiple_scattering_width;
-  table.height = quality.multiple_scattering_height;
+  table.height = quality.multiple_scattering_height + 1;  // and the irradiance row
   table.layers = uniforms.atmosphere.band_count;
   table.data.assign(static_cast<std::size_t>(table.width) * static_cast<std::size_t>(table.height) *
                         static_cast<std::size_t>(table.layers) * 4,
@@ -38,16 +38,18 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
       for (int i = 0; i < table.width; ++i) {
         float h = 0.0f;
         float mu_s = 0.0f;
-        shader::get_multiple_scattering_texel_h_mu_s(
-            uniforms.atmosphere, shader::vec2(static_cast<float>(i) + 0.5f,
-                                              static_cast<float>(j) + 0.5f),
-            h, mu_s);
+        const shader::vec2 centre(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f);
+        shader::get_multiple_scattering_texel_h_mu_s(uniforms.atmosphere, centre, h, mu_s);
+        const bool irradiance = shader::is_sky_irradiance_texel(uniforms.atmosphere, centre);
         for (int k = 0; k < table.layers; ++k) {
-          const shader::vec4 psi = shader::compute_multiple_scattering(
+          shader::vec4 multiple;
+          shader::vec4 sky_irradiance;
+          shader::compute_multiple_scattering(
               uniforms.atmosphere, uniforms.fog, uniforms.bands[k], transmittance, k, h, mu_s,
               quality.multiple_scattering_zenith_directions,
               quality.multiple_scattering_azimuth_directions, quality.multiple_scattering_samples,
-              with_fog);
+              with_fog, multiple, sky_irradiance);
+          const shader::vec4 psi = irradiance ? sky_irradiance : multiple;
           float* texel = table.data.data() +
                          ((static_cast<std::size_t>(k) * static_cast<std::size_t>(table.height) +
                            static_cast<std::size_t>(j)) *

@@ -5,9 +5,10 @@
 // the table of the CPU's march (tests, measurements).
 //
 // Layout as TransmittanceTable's: `layers` layers (one per band), each
-// `height` rows of altitude from the ground up, each `width` texels of the
-// sun's zenith cosine from -1 to 1, 4 floats per texel (Psi_ms, W m^-2 sr^-1
-// nm^-1, per wavelength of the band).
+// `height` rows: quality.multiple_scattering_height rows of altitude from the
+// ground up, then the ground's sky irradiance (W m^-2 nm^-1); each row `width`
+// texels of the sun's zenith cosine from -1 to 1, 4 floats per texel (Psi_ms,
+// W m^-2 sr^-1 nm^-1, per wavelength of the band).
 #pragma once
 
 #include <vector>

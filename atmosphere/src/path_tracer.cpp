@@ -61,6 +61,10 @@ Status validate(const PathTracerOptions& o) {
     problem("max_orders is " + std::to_string(o.max_orders) +
             "; valid: 0 (every order) or N >= 1 (orders 1..N)");
   }
+  if (o.min_order < 1 || (o.max_orders > 0 && o.min_order > o.max_orders)) {
+    problem("min_order is " + std::to_string(o.min_order) +
+            "; valid: 1 .. max_orders (any N >= 1 when max_orders is 0)");
+  }
   if (o.recorded_orders < 0 || o.recorded_orders > kMaxRecordedOrders) {
     problem("recorded_orders is " + std::to_string(o.recorded_orders) + "; valid: [0, " +
             std::to_string(kMaxRecordedOrders) + "]");

@@ -161,10 +161,11 @@ class Walker {
         rng_(rng),
         out_(out),
         recorded_(recorded),
-        max_orders_(context.options->max_orders) {}
+        max_orders_(context.options->max_orders),
+        min_order_(context.options->min_order) {}
 
   void add(int order, double value) {
-    out_[0] += value;
+    if (order >= min_order_) out_[0] += value;
     if (static_cast<size_t>(order) <= recorded_) out_[order] += value;
   }
 
@@ -320,6 +321,7 @@ class Walker {
   double* out_;
   size_t recorded_;
   int max_orders_;
+  int min_order_;
   double beta_first_ = 1.0;
 };
 
@@ -333,7 +335,7 @@ void trace_sample(const PathContext& context, const Primary& primary, size_t wav
         {context.options->seed, ray_index, static_cast<std::uint64_t>(wavelength), sample, branch});
   };
   if (!primary.exists) {  // the ray misses the atmosphere: the ambient light, unscattered
-    out[0] += c.top_ambient;
+    if (context.options->min_order <= 1) out[0] += c.top_ambient;
     if (recorded >= 1) out[1] += c.top_ambient;
     return;
   }

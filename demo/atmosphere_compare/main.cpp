@@ -13,6 +13,15 @@
 // table's width x height x quadrature intervals) take one or more values:
 // every combination is compared against the same reference render of each
 // view (the expensive part), one row each.
+//
+// --scattering-orders all compares the GPU's multiple scattering (the
+// multiple-scattering table) against the reference's single scattering plus
+// the path tracer's orders 2 and up (path_tracer.h, --ms-samples paths per
+// wavelength per pixel at --ms-wavelengths wavelengths): the deterministic
+// first order keeps the Monte Carlo noise to the smaller part. Each row then
+// also gives the multiple scattering's mean share of the luminance and the
+// p99 of its standard error relative to the total (the noise floor of the
+// errors beside it).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -28,6 +37,7 @@
 #include "atmosphere/image_compare.h"
 #include "atmosphere/image_io.h"
 #include "atmosphere/params.h"
+#include "atmosphere/path_tracer.h"
 #include "atmosphere/reference.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/units.h"
@@ -66,6 +76,10 @@ int main(int argc, char** argv) {
   std::string error_images;
   std::vector<double> altitudes = {0, 1000, 10000, 60000, 100000};
   std::vector<std::string> tables;
+  std::string orders = "1";
+  int ms_samples = 512;
+  int ms_wavelengths = 16;
+  std::vector<std::string> ms_tables;
   app.add_option("--size", fisheye_size, "Fisheye size (square), pixels")->capture_default_str();
   app.add_option("--equirect-size", equirect_size, "Equirect size WxH")->capture_default_str();
   app.add_option("--gpu-wavelengths", gpu_wavelengths, "Spectral mode wavelengths (one or more)")
@@ -82,6 +96,18 @@ int main(int argc, char** argv) {
   app.add_option("--reference-view-samples", reference_view_samples)->capture_default_str();
   app.add_option("--reference-shadow-samples", reference_shadow_samples)->capture_default_str();
   app.add_option("--preset", preset_name)->capture_default_str();
+  app.add_option("--scattering-orders", orders, "1 (single scattering) or all")
+      ->check(CLI::IsMember({"1", "all"}))
+      ->capture_default_str();
+  app.add_option("--ms-samples", ms_samples, "Path tracer paths per wavelength per pixel")
+      ->check(CLI::Range(2, 1 << 24))
+      ->capture_default_str();
+  app.add_option("--ms-table", ms_tables,
+                 "Multiple-scattering tables WxHxZxAxS (size, zenith and azimuth directions, "
+                 "samples), one or more");
+  app.add_option("--ms-wavelengths", ms_wavelengths, "Path tracer wavelengths")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   app.add_option("--elevations", elevations, "Sun elevations, degrees")->capture_default_str();
   app.add_option("--altitudes", altitudes, "Camera altitudes, m")->capture_default_str();
   app.add_option("--sky", sky, "table (the sky-view table) or march")
@@ -144,6 +170,21 @@ int main(int argc, char** argv) {
     }
     qualities.emplace_back("/t" + t, q);
   }
+  for (const std::string& t : ms_tables) {
+    QualitySettings q = quality;
+    if (std::sscanf(t.c_str(), "%dx%dx%dx%dx%d", &q.multiple_scattering_width,
+                    &q.multiple_scattering_height, &q.multiple_scattering_zenith_directions,
+                    &q.multiple_scattering_azimuth_directions,
+                    &q.multiple_scattering_samples) != 5 ||
+        !validate(q)) {
+      std::fprintf(stderr,
+                   "atmosphere-compare: --ms-table must be WxHxZxAxS (quality.h's "
+                   "multiple_scattering_* knobs), got %s\n",
+                   t.c_str());
+      return 2;
+    }
+    qualities.emplace_back("/ms" + t, q);
+  }
   if (qualities.empty()) qualities.emplace_back("", quality);
   std::vector<std::string> modes;
   std::vector<SkyRenderer> renderers;
@@ -172,6 +213,15 @@ int main(int argc, char** argv) {
   reference_options.view_samples = reference_view_samples;
   reference_options.shadow_samples = reference_shadow_samples;
   const ReferenceIntegrator reference(*params, reference_options);
+  const bool multiple = orders == "all";
+  PathTracerOptions tracer_options;
+  tracer_options.wavelengths_nm = uniform_wavelengths(ms_wavelengths);
+  tracer_options.samples = ms_samples;
+  tracer_options.min_order = 2;
+  tracer_options.sun_disk = false;
+  tracer_options.view_samples = reference_view_samples;
+  tracer_options.shadow_samples = reference_shadow_samples;
+  const PathTracer tracer(*params, tracer_options);
   // One row per (mode, view samples).
   struct Variant {
     size_t mode = 0;
@@ -186,6 +236,7 @@ int main(int argc, char** argv) {
       Variant v;
       v.mode = m;
       v.draw.view_samples = n;
+      v.draw.multiple_scattering = multiple;
       v.draw.shadow =
           shadow == "march" ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
       v.name = modes[m] + (view_samples.size() > 1 ? "/v" + std::to_string(n) : "");
@@ -198,8 +249,9 @@ int main(int argc, char** argv) {
       "GPU view samples %s, shadow %s\n",
       context->description().c_str(), reference_wavelengths, reference_view_samples,
       reference_shadow_samples, preset_name.c_str(), samples_text.c_str(), shadow.c_str());
-  std::printf("%-9s %9s %6s %-24s %9s %9s %9s %8s %8s %8s\n", "camera", "alt_m", "sun", "mode",
-              "mean_dL", "p99_dL", "max_dL", "mean_dE", "p99_dE", "max_dE");
+  std::printf("%-9s %9s %6s %-24s %9s %9s %9s %8s %8s %8s%s\n", "camera", "alt_m", "sun", "mode",
+              "mean_dL", "p99_dL", "max_dL", "mean_dE", "p99_dE", "max_dE",
+              multiple ? "  ms_share  p99_noise" : "");
   struct Worst {
     double mean = 0, p99 = 0, de_mean = 0, de_p99 = 0;
   };
@@ -215,7 +267,30 @@ int main(int argc, char** argv) {
         view.altitude_m = altitude;
         view.sun_elevation_rad = radians(elevation);
         view.sun_azimuth_rad = radians(30.0);
-        const Image ref = reference.render(view);
+        Image ref = reference.render(view);
+        double ms_share = 0.0;
+        double ms_noise_p99 = 0.0;
+        if (multiple) {
+          const PathTracer::Rendered ms = tracer.render(view);
+          std::vector<double> noise;
+          double total = 0.0, part = 0.0;
+          for (int y = 0; y < ref.height; ++y) {
+            for (int x = 0; x < ref.width; ++x) {
+              const double l_ms = luminance_of_linear_srgb(glm::dvec3(ms.image.at(x, y)));
+              const double l = luminance_of_linear_srgb(glm::dvec3(ref.at(x, y))) + l_ms;
+              const double se = luminance_of_linear_srgb(glm::dvec3(ms.standard_error.at(x, y)));
+              ref.at(x, y) += glm::vec4(glm::vec3(ms.image.at(x, y)), 0.0f);
+              if (l > 0.0) noise.push_back(se / l);
+              total += l;
+              part += l_ms;
+            }
+          }
+          ms_share = total > 0.0 ? part / total : 0.0;
+          if (!noise.empty()) {
+            std::sort(noise.begin(), noise.end());
+            ms_noise_p99 = noise[static_cast<size_t>(0.99 * static_cast<double>(noise.size() - 1))];
+          }
+        }
         Result<OffscreenTarget> target =
             OffscreenTarget::create(context->loader(), view.camera.width, view.camera.height);
         if (!target) {
@@ -251,21 +326,25 @@ int main(int argc, char** argv) {
                 p[2] = 0;
               }
             }
-            char name[160];
+            std::string variant_name = variants[m].name;
+            std::replace(variant_name.begin(), variant_name.end(), '/', '_');
+            char name[200];
             std::snprintf(name, sizeof name, "%s/%s_%.0fm_sun%.0f_%s.png", error_images.c_str(),
                           model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude,
-                          elevation, variants[m].name.c_str());
+                          elevation, variant_name.c_str());
             (void)write_png(name, errors);
             // The two images themselves, linear, for a closer look.
             std::string stem(name, std::strlen(name) - 4);
             (void)write_pfm(stem + "_gpu.pfm", *gpu);
             (void)write_pfm(stem + "_reference.pfm", ref);
           }
-          std::printf("%-9s %9.0f %6.1f %-24s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f\n",
+          std::printf("%-9s %9.0f %6.1f %-24s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f",
                       model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,
                       variants[m].name.c_str(), 100 * d.mean_relative_luminance_error,
                       100 * d.p99_relative_luminance_error, 100 * d.max_relative_luminance_error,
                       d.mean_delta_e2000, d.p99_delta_e2000, d.max_delta_e2000);
+          if (multiple) std::printf("  %7.2f%%  %8.3f%%", 100 * ms_share, 100 * ms_noise_p99);
+          std::printf("\n");
           Worst& w = worst[m];
           w.mean = std::max(w.mean, d.mean_relative_luminance_error);
           w.p99 = std::max(w.p99, d.p99_relative_luminance_error);

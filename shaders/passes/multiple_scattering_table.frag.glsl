@@ -4,7 +4,7 @@
 // buffer: each texel's Psi_ms with ATMOSPHERE_MS_ZENITH_DIRECTIONS x
 // ATMOSPHERE_MS_AZIMUTH_DIRECTIONS directions of ATMOSPHERE_MS_SAMPLES nodes
 // each, the sunlight from the transmittance table (the CPU build's maths,
-// multiple_scattering_table.cpp).
+// multiple_scattering_table.cpp); the top row, the ground's sky irradiance.
 #include "multiple_scattering.glsl"
 #include "uniforms.glsl"
 
@@ -15,11 +15,15 @@ void main() {
   float h;
   float mu_s;
   get_multiple_scattering_texel_h_mu_s(atmosphere, gl_FragCoord.xy, h, mu_s);
+  bool irradiance = is_sky_irradiance_texel(atmosphere, gl_FragCoord.xy);
   for (int k = 0; k < ATMOSPHERE_TABLE_OUTPUTS; ++k) {
     int layer = ATMOSPHERE_TABLE_FIRST_BAND + k;
-    psi[k] = compute_multiple_scattering(
-        atmosphere, u_atmosphere.fog, u_atmosphere.bands[layer], u_transmittance, layer, h, mu_s,
-        ATMOSPHERE_MS_ZENITH_DIRECTIONS, ATMOSPHERE_MS_AZIMUTH_DIRECTIONS, ATMOSPHERE_MS_SAMPLES,
-        ATMOSPHERE_FOG_MEDIUM);
+    vec4 multiple;
+    vec4 sky_irradiance;
+    compute_multiple_scattering(atmosphere, u_atmosphere.fog, u_atmosphere.bands[layer],
+                                u_transmittance, layer, h, mu_s, ATMOSPHERE_MS_ZENITH_DIRECTIONS,
+                                ATMOSPHERE_MS_AZIMUTH_DIRECTIONS, ATMOSPHERE_MS_SAMPLES,
+                                ATMOSPHERE_FOG_MEDIUM, multiple, sky_irradiance);
+    psi[k] = irradiance ? sky_irradiance : multiple;
   }
 }

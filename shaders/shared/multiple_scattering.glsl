@@ -45,35 +45,67 @@
 // means nothing anyway, and the cap keeps the table finite there.
 const float kMaxMultipleScatteringGain = 100.0f;
 
+// The table is multiple_scattering_height rows of altitude, and one more on
+// top: the sky's irradiance on the ground (see compute_multiple_scattering).
+float get_multiple_scattering_rows(IN(AtmosphereParameters) atmosphere) {
+  return float(atmosphere.multiple_scattering_height + 1);
+}
+
 vec2 get_multiple_scattering_uv(IN(AtmosphereParameters) atmosphere, float h, float mu_s) {
   float x_mu_s = clamp(0.5f + 0.5f * mu_s, 0.0f, 1.0f);
   float x_h = sqrt(clamp(h / (atmosphere.top_radius - atmosphere.bottom_radius), 0.0f, 1.0f));
+  float rows = get_multiple_scattering_rows(atmosphere);
   return vec2(get_texture_coord_from_unit_range(x_mu_s, atmosphere.multiple_scattering_width),
-              get_texture_coord_from_unit_range(x_h, atmosphere.multiple_scattering_height));
+              (0.5f + x_h * float(atmosphere.multiple_scattering_height - 1)) / rows);
+}
+
+// The ground irradiance row's coordinate for the sun at zenith cosine mu_s.
+vec2 get_sky_irradiance_uv(IN(AtmosphereParameters) atmosphere, float mu_s) {
+  float x_mu_s = clamp(0.5f + 0.5f * mu_s, 0.0f, 1.0f);
+  float rows = get_multiple_scattering_rows(atmosphere);
+  return vec2(get_texture_coord_from_unit_range(x_mu_s, atmosphere.multiple_scattering_width),
+              (rows - 0.5f) / rows);
 }
 
 // The altitude (m) and the sun's zenith cosine of the texel whose centre is
-// `texel_centre` texels from the table's corner (gl_FragCoord.xy).
+// `texel_centre` texels from the table's corner (gl_FragCoord.xy); the top
+// row's (the ground's irradiance) are the ground's.
 void get_multiple_scattering_texel_h_mu_s(IN(AtmosphereParameters) atmosphere,
                                           vec2 texel_centre, OUT(float) h, OUT(float) mu_s) {
   float x_mu_s =
       (texel_centre.x - 0.5f) / float(max(atmosphere.multiple_scattering_width - 1, 1));
-  float x_h = (texel_centre.y - 0.5f) / float(max(atmosphere.multiple_scattering_height - 1, 1));
+  float x_h = min((texel_centre.y - 0.5f) /
+                      float(max(atmosphere.multiple_scattering_height - 1, 1)),
+                  1.0f);
+  if (texel_centre.y > float(atmosphere.multiple_scattering_height)) x_h = 0.0f;
   mu_s = clamp_cosine(2.0f * x_mu_s - 1.0f);
   h = (atmosphere.top_radius - atmosphere.bottom_radius) * x_h * x_h;
 }
 
-// One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above);
-// `with_fog`: the fog medium scatters too, at its plain density (as a shadow
-// ray sees it).
-vec4 compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogParameters) fog,
+// Whether the texel is in the ground irradiance row.
+bool is_sky_irradiance_texel(IN(AtmosphereParameters) atmosphere, vec2 texel_centre) {
+  return texel_centre.y > float(atmosphere.multiple_scattering_height);
+}
+
+// One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above),
+// and the irradiance of a horizontal surface there by the light of the sky
+// above it (W m^-2 nm^-1), from the same directions: the single-scattered
+// light with the media's own phase functions, plus the multiple scattering
+// along each direction taken as Psi_ms at the point itself (Psi_ms times the
+// integral of cos(theta) T sigma_s over the hemisphere), as the table does not
+// exist yet. `with_fog`: the fog medium scatters too, at its plain density (as
+// a shadow ray sees it).
+void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogParameters) fog,
                                  IN(AtmosphereBand) band, IN(sampler2DArray) transmittance_texture,
                                  int layer, float h, float mu_s, int mu_count, int phi_count,
-                                 int samples, bool with_fog) {
+                                 int samples, bool with_fog, OUT(vec4) psi,
+                                 OUT(vec4) sky_irradiance) {
   float r = atmosphere.bottom_radius + h;
   float sin_s = safe_sqrt(1.0f - mu_s * mu_s);
   vec4 second_order = vec4(0.0f);
   vec4 transfer = vec4(0.0f);
+  vec4 single_irradiance = vec4(0.0f);  // sum of cos(theta) L_1 over the upper directions
+  vec4 multiple_irradiance = vec4(0.0f);  // sum of cos(theta) T sigma_s over them
   for (int i = 0; i < mu_count; ++i) {
     float mu = clamp_cosine(-1.0f + (float(i) + 0.5f) * 2.0f / float(mu_count));
     float sin_mu = safe_sqrt(1.0f - mu * mu);
@@ -88,6 +120,9 @@ vec4 compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
     for (int j = 0; j < phi_count; ++j) {
       float phi = (float(j) + 0.5f) * kPi / float(phi_count);
       float nu = clamp_cosine(mu * mu_s + sin_mu * sin_s * cos(phi));
+      float phase_r = rayleigh_phase_function(nu);
+      float phase_m = mie_phase_function(atmosphere, nu);
+      float phase_f = with_fog ? henyey_greenstein_phase_function(fog.g, nu) : 0.0f;
       vec4 tau = vec4(0.0f);
       vec4 sunlit_scattering = vec4(0.0f);
       vec4 scattering_sum = vec4(0.0f);
@@ -120,10 +155,13 @@ vec4 compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
           }
           sun = exp(-tau_sun) * visible;
         }
-        sunlit_scattering += view * scattering * sun * dt;
+        vec4 phased = band.rayleigh_scattering * (rho.x * phase_r) +
+                      band.mie_scattering * (rho.y * phase_m) +
+                      band.fog_scattering * (rho_fog * phase_f);
+        sunlit_scattering += view * phased * sun * dt;
         scattering_sum += view * scattering * dt;
       }
-      vec4 l = band.solar_irradiance * sunlit_scattering * isotropic_phase_function();
+      vec4 l = band.solar_irradiance * sunlit_scattering;
       if (ground) {
         float bottom = atmosphere.bottom_radius;
         float mu_s_ground = cosine_at_distance(r, mu_s, nu, length, bottom);
@@ -143,18 +181,25 @@ vec4 compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
       }
       second_order += l;
       transfer += scattering_sum;
+      if (mu > 0.0f) {
+        single_irradiance += l * mu;
+        multiple_irradiance += scattering_sum * mu;
+      }
     }
   }
   // p_u times the sphere's integral: each direction stands for 4 pi / (mu_count
   // 2 phi_count) sr, twice (its mirror image), so p_u integral = sum / count.
   float directions = float(mu_count * phi_count);
   vec4 f_ms = transfer / directions;
-  return (second_order / directions) /
-         max(vec4(1.0f) - f_ms, vec4(1.0f / kMaxMultipleScatteringGain));
+  psi = (second_order / directions) /
+        max(vec4(1.0f) - f_ms, vec4(1.0f / kMaxMultipleScatteringGain));
+  // Each direction (with its mirror image) stands for 4 pi / directions sr.
+  sky_irradiance = (single_irradiance + psi * multiple_irradiance) * (4.0f * kPi / directions);
 }
 
 // One band's Psi_ms at altitude h (m) for the sun at zenith cosine mu_s, from
-// the table; uv from get_multiple_scattering_uv (per node, for every band).
+// the table; uv from get_multiple_scattering_uv (per node, for every band), or
+// the ground's sky irradiance, uv from get_sky_irradiance_uv.
 vec4 get_multiple_scattering(IN(sampler2DArray) multiple_scattering_texture, int layer, vec2 uv) {
   return texture(multiple_scattering_texture, vec3(uv, float(layer)));
 }

@@ -82,9 +82,11 @@ vec3 get_sun_disk_radiance_rgb(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) tra
   return rgb;
 }
 
-// The sky along `ray`: single scattering by the atmosphere and the fog medium,
-// the ground and the sun disk (as the view asks for them), both seen through the
-// atmosphere and the fog; linear sRGB, cd m^-2.
+// The sky along `ray`: single scattering by the atmosphere and the fog medium
+// (and, with ATMOSPHERE_MULTIPLE_SCATTERING, the light scattered more than
+// once, and the sky's light on the ground), the ground and the sun disk (as the
+// view asks for them), both seen through the atmosphere and the fog; linear
+// sRGB, cd m^-2.
 vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_texture,
     IN(sampler2DArray) multiple_scattering_texture,
                       IN(ViewRay) ray) {
@@ -120,6 +122,7 @@ vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittanc
   float ground_fraction = get_sun_visible_fraction(u_atmosphere.atmosphere, bottom, mu_s_ground);
   vec2 ground_uv =
       get_transmittance_texture_uv_from_r_mu(u_atmosphere.atmosphere, bottom, mu_s_ground);
+  vec2 sky_irradiance_uv = get_sky_irradiance_uv(u_atmosphere.atmosphere, mu_s_ground);
   float fog_sun_column = 0.0f;
   if (ground && ATMOSPHERE_FOG_MEDIUM && ground_fraction > 0.0f) {
     fog_sun_column = get_fog_column(
@@ -133,6 +136,12 @@ vec3 get_sky_radiance(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittanc
       vec4 sun = get_ground_sun_transmittance(u_atmosphere.bands[k], transmittance_texture, k,
                                               ground_uv, ground_fraction, fog_sun_column);
       l += get_ground_radiance(u_atmosphere.bands[k], sun, mu_s_ground, view_transmittance);
+      if (ATMOSPHERE_MULTIPLE_SCATTERING) {
+        // The sky's light on the ground too (its irradiance from the table).
+        l += u_atmosphere.bands[k].ground_albedo * (1.0f / kPi) *
+             get_multiple_scattering(multiple_scattering_texture, k, sky_irradiance_uv) *
+             view_transmittance;
+      }
     }
     if (sun_disk) {
       l +=

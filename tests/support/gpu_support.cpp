@@ -93,4 +93,16 @@ std::string test_output_dir(const std::string& fallback) {
   return dir;
 }
 
+DrawOptions single_scattering_draw() {
+  DrawOptions options;
+  options.multiple_scattering = false;
+  return options;
+}
+
+CompositeOptions single_scattering_composite() {
+  CompositeOptions options;
+  options.multiple_scattering = false;
+  return options;
+}
+
 }  // namespace atmosphere::testing

@@ -29,6 +29,12 @@ Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& vie
                                        double distance_m, const glm::dvec3& colour,
                                        const CompositeOptions& options = {});
 
+// The options of a draw and a composite with single scattering only: what the
+// reference integrator computes (reference.h), for the tests that measure the
+// renderer against it.
+DrawOptions single_scattering_draw();
+CompositeOptions single_scattering_composite();
+
 // A view with the given camera model and size.
 SkyView make_view(CameraModel model, int width, int height, double altitude_m,
                   double sun_elevation_deg, double sun_azimuth_deg = 0.0);

@@ -68,6 +68,9 @@ struct PathTracerOptions {
   int samples = 256;         // paths per wavelength per view ray, >= 2 (for the standard error)
   std::uint64_t seed = 1;    // any value; a different seed gives independent paths
   int max_orders = 0;        // 0: every order; N >= 1: a path stops after its N-th scattering
+  // The first order `radiance` counts, >= 1 (and <= max_orders unless that is
+  // 0): 2 gives the multiple scattering alone, with its own standard error.
+  int min_order = 1;
   int recorded_orders = 4;   // orders 1..K reported one by one, K >= 0
   int view_samples = 256;    // quadrature nodes of the primary segment, as ReferenceOptions, >= 1
   int shadow_samples = 128;  // quadrature nodes of each sun (shadow) ray, as ReferenceOptions, >= 1
@@ -85,7 +88,7 @@ Status validate(const PathTracerOptions& options);
 
 // One view ray's result, per wavelength (in the order of wavelengths_nm).
 struct PathTracedRay {
-  // W m^-2 sr^-1 nm^-1: every order up to max_orders, the sun disk excluded,
+  // W m^-2 sr^-1 nm^-1: every order from min_order to max_orders, the sun disk excluded,
   // and the standard error of that mean over the samples.
   std::vector<double> radiance;
   std::vector<double> radiance_standard_error;

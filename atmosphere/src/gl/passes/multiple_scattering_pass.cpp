@@ -21,7 +21,8 @@ Result<MultipleScatteringPass> MultipleScatteringPass::create(
   pass.gl_ = &gl;
   pass.bindings_ = bindings;
   pass.shape_ = shape;
-  const TableSize size{shape.width, shape.height, shape.bands};
+  // The altitude rows and the ground's sky irradiance (multiple_scattering.glsl).
+  const TableSize size{shape.width, shape.height + 1, shape.bands};
   Result<GlName> texture =
       make_table_texture(gl, bindings.multiple_scattering_unit(), size, what);
   if (!texture) return Error{texture.message()};
@@ -58,7 +59,7 @@ void MultipleScatteringPass::build(GLuint atmosphere_buffer, GLuint transmittanc
 
 std::vector<float> MultipleScatteringPass::read() const {
   return read_table_texture(*gl_, bindings_.multiple_scattering_unit(),
-                            texture_.get(), {shape_.width, shape_.height, shape_.bands});
+                            texture_.get(), {shape_.width, shape_.height + 1, shape_.bands});
 }
 
 }  // namespace atmosphere::gl

@@ -2,7 +2,8 @@
 // built on the GPU when the atmosphere changes: full-screen triangles of
 // multiple_scattering_table.frag.glsl into a GL_TEXTURE_2D_ARRAY of RGBA32F
 // (one layer of Psi_ms per band, width texels of the sun's zenith cosine by
-// height texels of altitude), reading the transmittance table. Every OpenGL
+// height texels of altitude, and a top row of the ground's sky irradiance),
+// reading the transmittance table. Every OpenGL
 // 3.3 context runs it (the table is small: no compute path).
 #pragma once
 
