@@ -3,15 +3,19 @@
 // and the orders' decrease and multiple-scattering shares for earth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 #include <glm/geometric.hpp>
 
 #include "atmosphere/camera.h"
+#include "atmosphere/geometry.h"
 #include "atmosphere/phase.h"
 #include "atmosphere/reference.h"
 #include "atmosphere/scattering_orders.h"
 #include "atmosphere/units.h"
+#include "scattering_orders_tables.h"
 
 namespace atmosphere {
 namespace {
@@ -40,36 +44,266 @@ glm::dvec3 view_dir(const View& v) {
 }
 glm::dvec3 sun_dir(const View& v) { return direction_from_angles(radians(v.sun_elevation_deg), 0.0); }
 
-ScatteringOrdersOptions fast_options(int orders) {
+ScatteringOrdersOptions with_orders(int orders, std::vector<double> wavelengths_nm = {440.0, 550.0,
+                                                                                  680.0}) {
   ScatteringOrdersOptions o;
   o.max_orders = orders;
+  o.wavelengths_nm = std::move(wavelengths_nm);
   return o;
+}
+
+// Half the nodes of `o` in every dimension of every grid and quadrature (the
+// "N/2" of a refinement study whose "N" is `o`).
+ScatteringOrdersOptions halved(ScatteringOrdersOptions o) {
+  o.r_size /= 2;
+  o.mu_size /= 2;
+  o.mu_s_size /= 2;
+  o.azimuth_size = (o.azimuth_size + 1) / 2;
+  o.sphere_mu_size /= 2;
+  o.sphere_azimuth_size /= 2;
+  o.ray_samples /= 2;
+  o.trace_samples /= 2;
+  o.transmittance_r_size /= 2;
+  o.transmittance_mu_size /= 2;
+  return o;
+}
+
+ScatteringOrders build(const AtmosphereParams& p, const ScatteringOrdersOptions& o) {
+  auto r = ScatteringOrders::create(p, o);
+  EXPECT_TRUE(r.ok()) << r.message();
+  return std::move(r).value();
 }
 
 // The default grid for earth, 6 orders, built once for the tests that share it.
 const ScatteringOrders& earth_default() {
-  static const ScatteringOrders sos = [] {
-    auto r = ScatteringOrders::create(earth_preset(), fast_options(6));
-    EXPECT_TRUE(r.ok()) << r.message();
-    return std::move(r).value();
-  }();
+  static const ScatteringOrders sos = build(earth_preset(), with_orders(6));
   return sos;
 }
 
-TEST(ScatteringOrders, SharesForEarth) {
+TEST(ScatteringOrders, RejectsFogMediaAndBadOptions) {
+  AtmosphereParams fog = earth_preset();
+  fog.fog = FogParams{};
+  fog.fog->mode = FogMode::kMedium;
+  const auto with_fog = ScatteringOrders::create(fog, with_orders(1));
+  ASSERT_FALSE(with_fog.ok());
+  EXPECT_NE(with_fog.message().find("fog medium"), std::string::npos) << with_fog.message();
+  ScatteringOrdersOptions bad = with_orders(0);
+  bad.sphere_mu_size = 7;
+  const auto with_bad = ScatteringOrders::create(earth_preset(), bad);
+  ASSERT_FALSE(with_bad.ok());
+  EXPECT_NE(with_bad.message().find("max_orders = 0"), std::string::npos) << with_bad.message();
+  EXPECT_NE(with_bad.message().find("sphere_mu_size = 7"), std::string::npos)
+      << with_bad.message();
+}
+
+TEST(ScatteringOrders, Order1MatchesTheReference) {
+  // Order 1 is the reference's single scattering plus the directly lit ground.
+  // The view rays' quadratures are the same (256 nodes per shadow-split piece,
+  // the same node map); what differs is T_sun: the SOS looks its column up in a
+  // bilinear table, the reference marches it (512 nodes here). So each node's
+  // term differs by a factor exp(-d) with |d| <= delta, the largest optical-depth
+  // error of either along the ray, which is measured here against a 4096-node
+  // march at 1024 points along the ray: |L_sos - L_ref| <= (exp(delta) - 1) L.
+  // A factor 1.5 covers a larger error between the measured points.
+  const AtmosphereParams p = earth_preset();
+  const ScatteringOrdersOptions o = with_orders(1);
+  const ScatteringOrders sos = build(p, o);
+  ReferenceOptions ro;
+  ro.wavelengths_nm = o.wavelengths_nm;
+  ro.view_samples = o.trace_samples;
+  ro.shadow_samples = 512;
+  ro.sun_disk = false;
+  const ReferenceIntegrator ref(p, ro);
+  const SampledAtmosphere a = sample_atmosphere(p, o.wavelengths_nm);
+  const double H = std::sqrt((p.top_radius_m - p.bottom_radius_m) *
+                             (p.top_radius_m + p.bottom_radius_m));
+  const sos::ColumnTable table(p, {p.bottom_radius_m, p.top_radius_m, H}, o.transmittance_r_size,
+                               o.transmittance_mu_size, o.transmittance_samples, 0);
+  for (const View& v : kViews) {
+    const glm::dvec3 x = camera(v), w = view_dir(v), s = sun_dir(v);
+    const OrdersRadiance got = sos.trace(x, w, s);
+    const RayResult want = ref.trace(x, w, s);
+    ASSERT_EQ(got.meets_ground, want.meets_ground);
+    const auto segment = atmosphere_segment(x, w, p.bottom_radius_m, p.top_radius_m);
+    ASSERT_TRUE(segment);
+    std::vector<double> delta(o.wavelengths_nm.size(), 0.0);
+    for (int j = 0; j <= 1024; ++j) {
+      const glm::dvec3 y = x + (segment->start_m + (segment->end_m - segment->start_m) * j / 1024.0) * w;
+      const double r = std::min(glm::length(y), p.top_radius_m);
+      const double mu_s = clamp_cosine(glm::dot(y, s) / glm::length(y));
+      if (ray_meets_ground(r, mu_s, p.bottom_radius_m)) continue;
+      const double d = distance_to_top(r, mu_s, p.top_radius_m);
+      const auto exact = optical_depth(a, column_density(p, r, mu_s, d, 4096));
+      const auto tab = optical_depth(a, table.lookup(r, mu_s));
+      const auto marched = optical_depth(a, column_density(p, r, mu_s, d, ro.shadow_samples));
+      for (size_t i = 0; i < delta.size(); ++i) {
+        delta[i] = std::max(delta[i], std::abs(tab[i] - exact[i]) + std::abs(marched[i] - exact[i]));
+      }
+    }
+    for (size_t i = 0; i < delta.size(); ++i) {
+      const double tolerance = 1.5 * std::expm1(delta[i]) * want.radiance[i];
+      std::printf("%s, %.0f nm: SOS %.6e reference %.6e, rel. diff %.2e, bound %.2e (delta %.2e)\n",
+                  v.name, o.wavelengths_nm[i], got.orders[0][i], want.radiance[i],
+                  got.orders[0][i] / want.radiance[i] - 1.0, tolerance / want.radiance[i],
+                  delta[i]);
+      EXPECT_GT(got.orders[0][i], 0.0);
+      EXPECT_NEAR(got.orders[0][i], want.radiance[i], tolerance) << v.name << " " << i;
+      EXPECT_NEAR(got.transmittance[i], want.transmittance[i], 1e-12) << v.name << " " << i;
+    }
+  }
+}
+
+// Order 2 by brute force over the reference: in a constant-density Rayleigh
+// shell with a black ground, L_2(x, w) = integral_0^D exp(-sigma t) sigma
+// integral_sphere p(w . w') L_1(y, w') dw' dt with y = x + t w, and L_1 the
+// reference's single scattering from y (no ground, no sun disk). Midpoint rules
+// in t, in mu' on each side of y's horizon, and in azimuth, with n nodes.
+double brute_force_order2(const ReferenceIntegrator& ref, const AtmosphereParams& p, double sigma,
+                          const glm::dvec3& x, const glm::dvec3& w, const glm::dvec3& s, int n) {
+  const auto segment = atmosphere_segment(x, w, p.bottom_radius_m, p.top_radius_m);
+  const int n_t = n, n_mu = n / 2, n_az = n;
+  const double dt = (segment->end_m - segment->start_m) / n_t;
+  double sum = 0.0;
+  for (int it = 0; it < n_t; ++it) {
+    const double t = segment->start_m + (it + 0.5) * dt;
+    const glm::dvec3 y = x + t * w;
+    const double r = glm::length(y);
+    const glm::dvec3 z = y / r;
+    const glm::dvec3 e1 = glm::normalize(glm::cross(z, std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0)
+                                                                            : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 e2 = glm::cross(z, e1);
+    const double mu_h = -std::sqrt(std::max(0.0, 1.0 - (p.bottom_radius_m / r) *
+                                                           (p.bottom_radius_m / r)));
+    double in = 0.0;
+    for (int half = 0; half < 2; ++half) {
+      const double lo = half ? mu_h : -1.0, hi = half ? 1.0 : mu_h;
+      const double dmu = (hi - lo) / n_mu;
+      for (int im = 0; im < n_mu; ++im) {
+        const double mu = lo + (im + 0.5) * dmu;
+        const double sine = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+        for (int ia = 0; ia < n_az; ++ia) {
+          const double phi = (ia + 0.5) * 2.0 * kPi / n_az;
+          const glm::dvec3 wi = mu * z + sine * (std::cos(phi) * e1 + std::sin(phi) * e2);
+          const double l1 = ref.trace(y, wi, s).radiance[0];
+          in += rayleigh_phase(glm::dot(w, wi)) * l1 * dmu * 2.0 * kPi / n_az;
+        }
+      }
+    }
+    sum += std::exp(-sigma * (t - segment->start_m)) * sigma * in * dt;
+  }
+  return sum;
+}
+
+TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
+  // Each estimate's error is bounded by its change from half the resolution (a
+  // method converging at order >= 1 at least halves its error when its step is
+  // halved, so the finer one's error is at most the difference), so the two may
+  // differ by the sum of the two changes.
+  constexpr double kSigma = 0.25 / 60e3;  // vertical optical depth 0.25
+  AtmosphereParams p;
+  p.rayleigh = RayleighMedium{SpectrumSpec::constant(kSigma), DensityProfile::constant()};
+  p.solar_irradiance = SpectrumSpec::constant(1.5);
+  const std::vector<double> nm = {550.0};
+  const ScatteringOrders fine = build(p, with_orders(2, nm));
+  const ScatteringOrders coarse = build(p, halved(with_orders(2, nm)));
+  ReferenceOptions ro;
+  ro.wavelengths_nm = nm;
+  ro.view_samples = 64;
+  ro.shadow_samples = 32;  // constant density: the shadow column is exact for any count
+  ro.sun_disk = false;
+  ro.ground = false;
+  const ReferenceIntegrator ref(p, ro);
+  const View views[] = {
+      {"zenith, sun 30 deg", 1.0, 90.0, 0.0, 30.0},
+      {"5 deg up, 90 deg from the sun at 10 deg", 1.0, 5.0, 90.0, 10.0},
+      {"nadir from 50 km, sun 45 deg", 50e3, -90.0, 0.0, 45.0},
+  };
+  for (const View& v : views) {
+    const glm::dvec3 x = camera(v), w = view_dir(v), s = sun_dir(v);
+    const double sos_fine = fine.trace(x, w, s).orders[1][0];
+    const double sos_coarse = coarse.trace(x, w, s).orders[1][0];
+    const double bf_coarse = brute_force_order2(ref, p, kSigma, x, w, s, 12);
+    const double bf_fine = brute_force_order2(ref, p, kSigma, x, w, s, 24);
+    const double tolerance = std::abs(sos_fine - sos_coarse) + std::abs(bf_fine - bf_coarse);
+    std::printf("%s: SOS %.6e (N/2 %.6e), brute force %.6e (n/2 %.6e): rel. diff %.2e, bound %.2e\n",
+                v.name, sos_fine, sos_coarse, bf_fine, bf_coarse, sos_fine / bf_fine - 1.0,
+                tolerance / bf_fine);
+    EXPECT_GT(sos_fine, 0.0);
+    EXPECT_NEAR(sos_fine, bf_fine, tolerance) << v.name;
+  }
+}
+
+TEST(ScatteringOrders, ConvergesWithTheGrid) {
+  // Orders 2 and 3 at the default grid (N) against half its nodes in every
+  // dimension (N/2). The guards are the measured changes (on this toolchain, at
+  // the commit that added them) rounded up by about 1.5x: a regression guard,
+  // not a derived bound. The change also bounds the default grid's error, as in
+  // the brute-force test.
+  const ScatteringOrders& fine = earth_default();
+  const ScatteringOrders coarse = build(earth_preset(), halved(with_orders(3)));
+  const double guard[2] = {0.5, 0.5};
+  for (const View& v : kViews) {
+    const OrdersRadiance a = fine.trace(camera(v), view_dir(v), sun_dir(v));
+    const OrdersRadiance b = coarse.trace(camera(v), view_dir(v), sun_dir(v));
+    for (int k = 2; k <= 3; ++k) {
+      for (size_t i = 0; i < a.total.size(); ++i) {
+        const double fine_k = a.orders[static_cast<size_t>(k - 1)][i];
+        const double change = std::abs(b.orders[static_cast<size_t>(k - 1)][i] / fine_k - 1.0);
+        std::printf("%s, order %d, %.0f nm: N %.6e, change from N/2 %.2f%%\n", v.name, k,
+                    fine.options().wavelengths_nm[i], fine_k, 100.0 * change);
+        EXPECT_LT(change, guard[k - 2]) << v.name << " order " << k << " " << i;
+      }
+    }
+  }
+}
+
+TEST(ScatteringOrders, DeterministicWhateverTheThreadCount) {
+  ScatteringOrdersOptions o = halved(halved(with_orders(3)));
+  o.threads = 1;
+  const ScatteringOrders one = build(earth_preset(), o);
+  o.threads = 2;
+  const ScatteringOrders two = build(earth_preset(), o);
+  for (const View& v : kViews) {
+    const OrdersRadiance a = one.trace(camera(v), view_dir(v), sun_dir(v));
+    const OrdersRadiance b = two.trace(camera(v), view_dir(v), sun_dir(v));
+    for (size_t k = 0; k < a.orders.size(); ++k) EXPECT_EQ(a.orders[k], b.orders[k]) << v.name;
+  }
+}
+
+TEST(ScatteringOrders, OrdersDecreaseAndMultipleScatteringSharesForEarth) {
+  // The numbers the README quotes (and the path tracer is compared with): each
+  // order's share of the sky's radiance and the multiple-scattering share
+  // (orders >= 2 over all orders, here up to 6). At noon each order must be
+  // smaller than the one before at every wavelength (the single-scattering
+  // albedo times the escaping fraction is < 1), with the ratio of successive
+  // orders >= 2 below 1.
   const ScatteringOrders& sos = earth_default();
   const ScatteringOrdersCost& cost = sos.cost();
-  std::printf("precompute: columns %.2f s, orders", cost.transmittance_seconds);
-  for (double s : cost.order_seconds) std::printf(" %.2f", s);
+  std::printf("precompute (%zu wavelengths): columns %.2f s, orders", sos.options().wavelengths_nm.size(),
+              cost.transmittance_seconds);
+  for (double t : cost.order_seconds) std::printf(" %.2f", t);
   std::printf(" s, total %.2f s\n", cost.total_seconds);
   for (const View& v : kViews) {
     const OrdersRadiance r = sos.trace(camera(v), view_dir(v), sun_dir(v));
     std::printf("%s\n", v.name);
     for (size_t i = 0; i < r.total.size(); ++i) {
-      std::printf("  %3.0f nm: total %.4e multiple %.4f;", sos.options().wavelengths_nm[i],
+      std::printf("  %3.0f nm: total %.4e, multiple %.4f; order shares", sos.options().wavelengths_nm[i],
                   r.total[i], r.multiple_share(i));
-      for (int k = 1; k <= 6; ++k) std::printf(" %d:%.4f", k, r.order_share(k, i));
+      for (int k = 1; k <= 6; ++k) std::printf(" %d: %.4f", k, r.order_share(k, i));
       std::printf("\n");
+      EXPECT_GT(r.multiple_share(i), 0.0) << v.name;
+      EXPECT_LT(r.multiple_share(i), 1.0) << v.name;
+    }
+  }
+  const View& noon = kViews[0];
+  const OrdersRadiance r = sos.trace(camera(noon), view_dir(noon), sun_dir(noon));
+  for (size_t i = 0; i < r.total.size(); ++i) {
+    for (size_t k = 1; k < r.orders.size(); ++k) {
+      const double ratio = r.orders[k][i] / r.orders[k - 1][i];
+      std::printf("noon, %.0f nm: L%zu / L%zu = %.3f\n", sos.options().wavelengths_nm[i], k + 1, k,
+                  ratio);
+      EXPECT_GT(ratio, 0.0);
+      EXPECT_LT(ratio, 1.0);
     }
   }
 }

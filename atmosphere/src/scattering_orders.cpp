@@ -4,6 +4,7 @@
 #include "atmosphere/scattering_orders.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -110,16 +111,34 @@ DensityCorners density_corners(const Tables& t, double r, double mu, double mu_s
       sos::axis_weight(t.sun_axis.u_of_mu_s(mu_s), o.mu_s_size),
       sos::axis_weight(azimuth / kPi, o.azimuth_size),
   };
+  // Separable: the (r, mu) pair's 4 weights times the (mu_s, azimuth) pair's 4;
+  // a corner's index is the lower corner's plus a fixed offset.
+  double w_low[4], w_high[4];
+  for (int b = 0; b < 4; ++b) {
+    w_low[b] = ((b & 1) ? a[0].weight : 1.0 - a[0].weight) *
+               ((b & 2) ? a[1].weight : 1.0 - a[1].weight);
+    w_high[b] = ((b & 1) ? a[2].weight : 1.0 - a[2].weight) *
+                ((b & 2) ? a[3].weight : 1.0 - a[3].weight);
+  }
+  const size_t base = t.density_index(a[0].index, a[1].index, a[2].index, a[3].index);
   DensityCorners c{};
-  for (int corner = 0; corner < 16; ++corner) {
-    const int b[4] = {corner & 1, (corner >> 1) & 1, (corner >> 2) & 1, (corner >> 3) & 1};
-    double w = 1.0;
-    for (int d = 0; d < 4; ++d) w *= b[d] ? a[d].weight : 1.0 - a[d].weight;
-    c.weight[static_cast<size_t>(corner)] = w;
-    c.index[static_cast<size_t>(corner)] =
-        t.density_index(a[0].index + b[0], a[1].index + b[1], a[2].index + b[2], a[3].index + b[3]);
+  for (size_t corner = 0; corner < 16; ++corner) {
+    c.weight[corner] = w_low[corner & 3] * w_high[corner >> 2];
+    c.index[corner] = base + t.corner_offset[corner];
   }
   return c;
+}
+
+// The values at a point of the J grid (2 media x wavelengths) into `out`.
+void interpolate_density(const std::vector<double>& table, const DensityCorners& c, size_t count,
+                         double* out) {
+  for (size_t j = 0; j < count; ++j) out[j] = 0.0;
+  for (size_t corner = 0; corner < 16; ++corner) {
+    const double cw = c.weight[corner];
+    if (cw == 0.0) continue;
+    const double* values = table.data() + c.index[corner];
+    for (size_t j = 0; j < count; ++j) out[j] += cw * values[j];
+  }
 }
 
 // E_k (k >= 2) at the ground for sun cosine mu_s at wavelength i: linear in the
@@ -293,14 +312,8 @@ SphereRadiance sphere_radiance(const Tables& t, int k) {
                     }
                     const DensityCorners c = density_corners(
                         t, v.r, v.mu, v.mu_s, azimuth_between(v.position / v.r, w, s));
-                    const std::vector<double>& table = t.density[static_cast<size_t>(k - 2)];
-                    std::fill(density_value.begin(), density_value.end(), 0.0);
-                    for (size_t corner = 0; corner < 16; ++corner) {
-                      const double cw = c.weight[corner];
-                      if (cw == 0.0) continue;
-                      const double* node_values = table.data() + c.index[corner];
-                      for (size_t j = 0; j < 2 * n; ++j) density_value[j] += cw * node_values[j];
-                    }
+                    interpolate_density(t.density[static_cast<size_t>(k - 2)], c, 2 * n,
+                                        density_value.data());
                     for (size_t i = 0; i < n; ++i) {
                       L[i] += v.weight_m * T[i] *
                               (v.density.rayleigh_m * coefficients.rayleigh_scattering[i] *
@@ -333,6 +346,18 @@ SphereRadiance sphere_radiance(const Tables& t, int k) {
     }
   });
   return out;
+}
+
+// sum a[j] b[j], j < count, with four partial sums (the order is fixed, so the
+// result is the same on every run).
+double dot(const double* a, const double* b, size_t count) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  size_t j = 0;
+  for (; j + 4 <= count; j += 4) {
+    for (size_t l = 0; l < 4; ++l) s[l] += a[j + l] * b[j + l];
+  }
+  for (; j < count; ++j) s[0] += a[j] * b[j];
+  return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
 // J_{k+1} on its grid and E_{k+1} at the ground from L_k at the sphere's nodes.
@@ -378,7 +403,7 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
         }
       }
     }
-    std::vector<double> incident(sphere_nodes * n);  // [node * n + i]
+    std::vector<double> incident(sphere_nodes * n);  // [i * sphere_nodes + node]
     for (int imus = 0; imus < o.mu_s_size; ++imus) {
       const double mu_s = t.sun_axis.mu_s_of_u(static_cast<double>(imus) / (o.mu_s_size - 1));
       const glm::dvec3 s = direction(mu_s, 0.0);
@@ -393,13 +418,15 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
               item_L + (m * static_cast<size_t>(half_azimuths) + static_cast<size_t>(mirrored)) *
                            per_ray;
           const size_t node = m * static_cast<size_t>(q.azimuths) + static_cast<size_t>(a);
-          double* in = incident.data() + node * n;
+          double* in = incident.data() + node;
           if (L.channels == 3) {
             const double nu = clamp_cosine(glm::dot(sphere_dir[node], s));
             const double p_r = rayleigh_phase(nu), p_m = mie_phase(t.params, nu);
-            for (size_t i = 0; i < n; ++i) in[i] = p_r * l[i] + p_m * l[n + i] + l[2 * n + i];
+            for (size_t i = 0; i < n; ++i) {
+              in[i * sphere_nodes] = p_r * l[i] + p_m * l[n + i] + l[2 * n + i];
+            }
           } else {
-            for (size_t i = 0; i < n; ++i) in[i] = l[i];
+            for (size_t i = 0; i < n; ++i) in[i * sphere_nodes] = l[i];
           }
         }
       }
@@ -409,11 +436,9 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
         double* out = density.data() + t.density_index(ir, imu, imus, iaz);
         for (int c = 0; c < 2; ++c) {
           const double* p = phase[c].data() + dir * sphere_nodes;
-          double* o_c = out + static_cast<size_t>(c) * n;
-          for (size_t node = 0; node < sphere_nodes; ++node) {
-            const double pw = p[node];
-            const double* in = incident.data() + node * n;
-            for (size_t i = 0; i < n; ++i) o_c[i] += pw * in[i];
+          for (size_t i = 0; i < n; ++i) {
+            out[static_cast<size_t>(c) * n + i] = dot(p, incident.data() + i * sphere_nodes,
+                                                      sphere_nodes);
           }
         }
       }
@@ -425,7 +450,7 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
             const size_t node = m * static_cast<size_t>(q.azimuths) + static_cast<size_t>(a);
             for (size_t i = 0; i < n; ++i) {
               irradiance[static_cast<size_t>(imus) * n + i] +=
-                  q.weight[m] * q.mu[m] * incident[node * n + i];
+                  q.weight[m] * q.mu[m] * incident[i * sphere_nodes + node];
             }
           }
         }
@@ -462,6 +487,10 @@ Result<ScatteringOrders> ScatteringOrders::create(const AtmosphereParams& params
                         (params.top_radius_m + params.bottom_radius_m))};
   t->sun_axis = sos::SunAxis(o.min_sun_cosine);
   t->wavelengths = o.wavelengths_nm.size();
+  for (size_t corner = 0; corner < 16; ++corner) {
+    t->corner_offset[corner] = t->density_index((corner & 1) ? 1 : 0, (corner & 2) ? 1 : 0,
+                                                (corner & 4) ? 1 : 0, (corner & 8) ? 1 : 0);
+  }
   const SampledAtmosphere a = sample_atmosphere(params, o.wavelengths_nm);
   t->coefficients = {a.rayleigh_scattering_per_m, a.mie_scattering_per_m, a.mie_extinction_per_m,
                      a.ozone_absorption_per_m,    a.ground_albedo,        a.solar_irradiance};
@@ -518,14 +547,8 @@ OrdersRadiance ScatteringOrders::trace(const glm::dvec3& position_m, const glm::
           const DensityCorners c = density_corners(
               t, v.r, v.mu, v.mu_s, azimuth_between(v.position / v.r, direction, sun));
           for (int k = 2; k <= orders; ++k) {
-            const std::vector<double>& table = t.density[static_cast<size_t>(k - 2)];
-            std::fill(density_value.begin(), density_value.end(), 0.0);
-            for (size_t corner = 0; corner < 16; ++corner) {
-              const double cw = c.weight[corner];
-              if (cw == 0.0) continue;
-              const double* node_values = table.data() + c.index[corner];
-              for (size_t j = 0; j < 2 * n; ++j) density_value[j] += cw * node_values[j];
-            }
+            interpolate_density(t.density[static_cast<size_t>(k - 2)], c, 2 * n,
+                                density_value.data());
             std::vector<double>& out = result.orders[static_cast<size_t>(k - 1)];
             for (size_t i = 0; i < n; ++i) {
               out[i] += v.weight_m * T[i] *

@@ -107,6 +107,9 @@ struct ScatteringOrders::Tables {
   // E_k at the ground for k = 2..N: irradiance[k - 2][imus * wavelengths + i],
   // W m^-2 nm^-1.
   std::vector<std::vector<double>> irradiance;
+  // density_index(b0, b1, b2, b3) for the 16 corners of a grid cell, bit d of
+  // the corner set for axis d (r, mu, mu_s, azimuth).
+  std::array<size_t, 16> corner_offset{};
 
   size_t density_index(int ir, int imu, int imus, int iaz) const {
     const ScatteringOrdersOptions& o = options;
