@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 #include <glm/geometric.hpp>
+#include <vector>
 
 #include "atmosphere/camera.h"
 #include "atmosphere/geometry.h"
@@ -42,10 +42,12 @@ glm::dvec3 camera(const View& v) { return {0.0, 0.0, kBottom + v.altitude_m}; }
 glm::dvec3 view_dir(const View& v) {
   return direction_from_angles(radians(v.elevation_deg), radians(v.azimuth_deg));
 }
-glm::dvec3 sun_dir(const View& v) { return direction_from_angles(radians(v.sun_elevation_deg), 0.0); }
+glm::dvec3 sun_dir(const View& v) {
+  return direction_from_angles(radians(v.sun_elevation_deg), 0.0);
+}
 
-ScatteringOrdersOptions with_orders(int orders, std::vector<double> wavelengths_nm = {440.0, 550.0,
-                                                                                  680.0}) {
+ScatteringOrdersOptions with_orders(int orders,
+                                    std::vector<double> wavelengths_nm = {440.0, 550.0, 680.0}) {
   ScatteringOrdersOptions o;
   o.max_orders = orders;
   o.wavelengths_nm = std::move(wavelengths_nm);
@@ -92,8 +94,7 @@ TEST(ScatteringOrders, RejectsFogMediaAndBadOptions) {
   const auto with_bad = ScatteringOrders::create(earth_preset(), bad);
   ASSERT_FALSE(with_bad.ok());
   EXPECT_NE(with_bad.message().find("max_orders = 0"), std::string::npos) << with_bad.message();
-  EXPECT_NE(with_bad.message().find("sphere_mu_size = 7"), std::string::npos)
-      << with_bad.message();
+  EXPECT_NE(with_bad.message().find("sphere_mu_size = 7"), std::string::npos) << with_bad.message();
 }
 
 TEST(ScatteringOrders, Order1MatchesTheReference) {
@@ -115,8 +116,8 @@ TEST(ScatteringOrders, Order1MatchesTheReference) {
   ro.sun_disk = false;
   const ReferenceIntegrator ref(p, ro);
   const SampledAtmosphere a = sample_atmosphere(p, o.wavelengths_nm);
-  const double H = std::sqrt((p.top_radius_m - p.bottom_radius_m) *
-                             (p.top_radius_m + p.bottom_radius_m));
+  const double H =
+      std::sqrt((p.top_radius_m - p.bottom_radius_m) * (p.top_radius_m + p.bottom_radius_m));
   const sos::ColumnTable table(p, {p.bottom_radius_m, p.top_radius_m, H}, o.transmittance_r_size,
                                o.transmittance_mu_size, o.transmittance_samples, 0);
   for (const View& v : kViews) {
@@ -128,7 +129,8 @@ TEST(ScatteringOrders, Order1MatchesTheReference) {
     ASSERT_TRUE(segment);
     std::vector<double> delta(o.wavelengths_nm.size(), 0.0);
     for (int j = 0; j <= 1024; ++j) {
-      const glm::dvec3 y = x + (segment->start_m + (segment->end_m - segment->start_m) * j / 1024.0) * w;
+      const glm::dvec3 y =
+          x + (segment->start_m + (segment->end_m - segment->start_m) * j / 1024.0) * w;
       const double r = std::min(glm::length(y), p.top_radius_m);
       const double mu_s = clamp_cosine(glm::dot(y, s) / glm::length(y));
       if (ray_meets_ground(r, mu_s, p.bottom_radius_m)) continue;
@@ -137,7 +139,8 @@ TEST(ScatteringOrders, Order1MatchesTheReference) {
       const auto tab = optical_depth(a, table.lookup(r, mu_s));
       const auto marched = optical_depth(a, column_density(p, r, mu_s, d, ro.shadow_samples));
       for (size_t i = 0; i < delta.size(); ++i) {
-        delta[i] = std::max(delta[i], std::abs(tab[i] - exact[i]) + std::abs(marched[i] - exact[i]));
+        delta[i] =
+            std::max(delta[i], std::abs(tab[i] - exact[i]) + std::abs(marched[i] - exact[i]));
       }
     }
     for (size_t i = 0; i < delta.size(); ++i) {
@@ -169,11 +172,11 @@ double brute_force_order2(const ReferenceIntegrator& ref, const AtmosphereParams
     const glm::dvec3 y = x + t * w;
     const double r = glm::length(y);
     const glm::dvec3 z = y / r;
-    const glm::dvec3 e1 = glm::normalize(glm::cross(z, std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0)
-                                                                            : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 e1 = glm::normalize(
+        glm::cross(z, std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
     const glm::dvec3 e2 = glm::cross(z, e1);
-    const double mu_h = -std::sqrt(std::max(0.0, 1.0 - (p.bottom_radius_m / r) *
-                                                           (p.bottom_radius_m / r)));
+    const double mu_h =
+        -std::sqrt(std::max(0.0, 1.0 - (p.bottom_radius_m / r) * (p.bottom_radius_m / r)));
     double in = 0.0;
     for (int half = 0; half < 2; ++half) {
       const double lo = half ? mu_h : -1.0, hi = half ? 1.0 : mu_h;
@@ -225,9 +228,10 @@ TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
     const double bf_coarse = brute_force_order2(ref, p, kSigma, x, w, s, 12);
     const double bf_fine = brute_force_order2(ref, p, kSigma, x, w, s, 24);
     const double tolerance = std::abs(sos_fine - sos_coarse) + std::abs(bf_fine - bf_coarse);
-    std::printf("%s: SOS %.6e (N/2 %.6e), brute force %.6e (n/2 %.6e): rel. diff %.2e, bound %.2e\n",
-                v.name, sos_fine, sos_coarse, bf_fine, bf_coarse, sos_fine / bf_fine - 1.0,
-                tolerance / bf_fine);
+    std::printf(
+        "%s: SOS %.6e (N/2 %.6e), brute force %.6e (n/2 %.6e): rel. diff %.2e, bound %.2e\n",
+        v.name, sos_fine, sos_coarse, bf_fine, bf_coarse, sos_fine / bf_fine - 1.0,
+        tolerance / bf_fine);
     EXPECT_GT(sos_fine, 0.0);
     EXPECT_NEAR(sos_fine, bf_fine, tolerance) << v.name;
   }
@@ -279,16 +283,16 @@ TEST(ScatteringOrders, OrdersDecreaseAndMultipleScatteringSharesForEarth) {
   // orders >= 2 below 1.
   const ScatteringOrders& sos = earth_default();
   const ScatteringOrdersCost& cost = sos.cost();
-  std::printf("precompute (%zu wavelengths): columns %.2f s, orders", sos.options().wavelengths_nm.size(),
-              cost.transmittance_seconds);
+  std::printf("precompute (%zu wavelengths): columns %.2f s, orders",
+              sos.options().wavelengths_nm.size(), cost.transmittance_seconds);
   for (double t : cost.order_seconds) std::printf(" %.2f", t);
   std::printf(" s, total %.2f s\n", cost.total_seconds);
   for (const View& v : kViews) {
     const OrdersRadiance r = sos.trace(camera(v), view_dir(v), sun_dir(v));
     std::printf("%s\n", v.name);
     for (size_t i = 0; i < r.total.size(); ++i) {
-      std::printf("  %3.0f nm: total %.4e, multiple %.4f; order shares", sos.options().wavelengths_nm[i],
-                  r.total[i], r.multiple_share(i));
+      std::printf("  %3.0f nm: total %.4e, multiple %.4f; order shares",
+                  sos.options().wavelengths_nm[i], r.total[i], r.multiple_share(i));
       for (int k = 1; k <= 6; ++k) std::printf(" %d: %.4f", k, r.order_share(k, i));
       std::printf("\n");
       EXPECT_GT(r.multiple_share(i), 0.0) << v.name;

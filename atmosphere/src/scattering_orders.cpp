@@ -31,8 +31,9 @@ double OrdersRadiance::order_share(int k, size_t i) const {
 Status validate(const ScatteringOrdersOptions& o) {
   std::ostringstream errors;
   const auto check = [&](bool ok, const char* field, double value, const char* range) {
-    if (!ok) errors << "scattering orders option " << field << " = " << value << ": must be "
-                    << range << "\n";
+    if (!ok)
+      errors << "scattering orders option " << field << " = " << value << ": must be " << range
+             << "\n";
   };
   check(!o.wavelengths_nm.empty() && o.wavelengths_nm.size() <= 64, "wavelengths_nm (count)",
         static_cast<double>(o.wavelengths_nm.size()), "1..64");
@@ -50,8 +51,8 @@ Status validate(const ScatteringOrdersOptions& o) {
         o.sphere_azimuth_size, "even and >= 4");
   check(o.ray_samples >= 4, "ray_samples", o.ray_samples, ">= 4");
   check(o.trace_samples >= 4, "trace_samples", o.trace_samples, ">= 4");
-  check(o.min_sun_cosine >= -1.0 && o.min_sun_cosine < 0.0, "min_sun_cosine", o.min_sun_cosine,
-        "in [-1, 0)");
+  check(o.min_sun_cosine >= -1.0 && o.min_sun_cosine <= -0.1, "min_sun_cosine", o.min_sun_cosine,
+        "in [-1, -0.1]");
   check(o.transmittance_r_size >= 2, "transmittance_r_size", o.transmittance_r_size, ">= 2");
   check(o.transmittance_mu_size >= 2, "transmittance_mu_size", o.transmittance_mu_size, ">= 2");
   check(o.transmittance_samples >= 4, "transmittance_samples", o.transmittance_samples, ">= 4");
@@ -115,10 +116,10 @@ DensityCorners density_corners(const Tables& t, double r, double mu, double mu_s
   // a corner's index is the lower corner's plus a fixed offset.
   double w_low[4], w_high[4];
   for (int b = 0; b < 4; ++b) {
-    w_low[b] = ((b & 1) ? a[0].weight : 1.0 - a[0].weight) *
-               ((b & 2) ? a[1].weight : 1.0 - a[1].weight);
-    w_high[b] = ((b & 1) ? a[2].weight : 1.0 - a[2].weight) *
-                ((b & 2) ? a[3].weight : 1.0 - a[3].weight);
+    w_low[b] =
+        ((b & 1) ? a[0].weight : 1.0 - a[0].weight) * ((b & 2) ? a[1].weight : 1.0 - a[1].weight);
+    w_high[b] =
+        ((b & 1) ? a[2].weight : 1.0 - a[2].weight) * ((b & 2) ? a[3].weight : 1.0 - a[3].weight);
   }
   const size_t base = t.density_index(a[0].index, a[1].index, a[2].index, a[3].index);
   DensityCorners c{};
@@ -288,40 +289,39 @@ SphereRadiance sphere_radiance(const Tables& t, int k) {
     double* item_out = out.values.data() + static_cast<size_t>(item) * rays_per_item * per_ray;
     for (size_t m = 0; m < q.mu.size(); ++m) {
       for (int a = 0; a < half_azimuths; ++a) {
-        double* L = item_out + (m * static_cast<size_t>(half_azimuths) + static_cast<size_t>(a)) *
-                                   per_ray;
+        double* L =
+            item_out + (m * static_cast<size_t>(half_azimuths) + static_cast<size_t>(a)) * per_ray;
         const glm::dvec3 w = direction(q.mu[m], q.azimuth(a));
         const bool ground = ray_meets_ground(r, q.mu[m], t.shell.bottom_m);
         const double length = ground ? distance_to_ground(r, q.mu[m], t.shell.bottom_m)
                                      : distance_to_top(r, q.mu[m], t.shell.top_m);
         const RayPieces pieces =
             split_at_shadow(x, w, s, t.shell.bottom_m, 0.0, length, /*split=*/k == 1);
-        const ColumnDensity column =
-            march(t, x, w, s, pieces, o.ray_samples,
-                  transmittance, [&](const Node& v, const std::vector<double>& T) {
-                    if (k == 1) {
-                      const SunTransmittance sun = sun_column(t, v.r, v.mu_s);
-                      if (!sun.lit) return;
-                      for (size_t i = 0; i < n; ++i) {
-                        const double lit = v.weight_m * T[i] * coefficients.solar_irradiance[i] *
-                                           std::exp(-coefficients.tau(i, sun.column));
-                        L[i] += lit * v.density.rayleigh_m * coefficients.rayleigh_scattering[i];
-                        L[n + i] += lit * v.density.mie_m * coefficients.mie_scattering[i];
-                      }
-                      return;
-                    }
-                    const DensityCorners c = density_corners(
-                        t, v.r, v.mu, v.mu_s, azimuth_between(v.position / v.r, w, s));
-                    interpolate_density(t.density[static_cast<size_t>(k - 2)], c, 2 * n,
-                                        density_value.data());
-                    for (size_t i = 0; i < n; ++i) {
-                      L[i] += v.weight_m * T[i] *
-                              (v.density.rayleigh_m * coefficients.rayleigh_scattering[i] *
-                                   density_value[i] +
-                               v.density.mie_m * coefficients.mie_scattering[i] *
-                                   density_value[n + i]);
-                    }
-                  });
+        const ColumnDensity column = march(
+            t, x, w, s, pieces, o.ray_samples, transmittance,
+            [&](const Node& v, const std::vector<double>& T) {
+              if (k == 1) {
+                const SunTransmittance sun = sun_column(t, v.r, v.mu_s);
+                if (!sun.lit) return;
+                for (size_t i = 0; i < n; ++i) {
+                  const double lit = v.weight_m * T[i] * coefficients.solar_irradiance[i] *
+                                     std::exp(-coefficients.tau(i, sun.column));
+                  L[i] += lit * v.density.rayleigh_m * coefficients.rayleigh_scattering[i];
+                  L[n + i] += lit * v.density.mie_m * coefficients.mie_scattering[i];
+                }
+                return;
+              }
+              const DensityCorners c =
+                  density_corners(t, v.r, v.mu, v.mu_s, azimuth_between(v.position / v.r, w, s));
+              interpolate_density(t.density[static_cast<size_t>(k - 2)], c, 2 * n,
+                                  density_value.data());
+              for (size_t i = 0; i < n; ++i) {
+                L[i] +=
+                    v.weight_m * T[i] *
+                    (v.density.rayleigh_m * coefficients.rayleigh_scattering[i] * density_value[i] +
+                     v.density.mie_m * coefficients.mie_scattering[i] * density_value[n + i]);
+              }
+            });
         if (ground) {
           // The Lambertian ground at g, lit by E_k, seen through the ray.
           const glm::dvec3 g = x + length * w;
@@ -338,8 +338,8 @@ SphereRadiance sphere_radiance(const Tables& t, int k) {
             } else {
               e = ground_irradiance(t, k, mu_s_g, i);
             }
-            L[channel + i] += std::exp(-coefficients.tau(i, column)) *
-                              coefficients.ground_albedo[i] / kPi * e;
+            L[channel + i] +=
+                std::exp(-coefficients.tau(i, column)) * coefficients.ground_albedo[i] / kPi * e;
           }
         }
       }
@@ -372,9 +372,8 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
   const size_t sphere_nodes = static_cast<size_t>(o.sphere_mu_size * o.sphere_azimuth_size);
   const size_t grid_dirs = static_cast<size_t>(o.mu_size * o.azimuth_size);
   std::vector<double>& density = t.density[static_cast<size_t>(k - 1)];
-  density.assign(static_cast<size_t>(o.r_size) * static_cast<size_t>(o.mu_s_size) * grid_dirs * 2 *
-                     n,
-                 0.0);
+  density.assign(
+      static_cast<size_t>(o.r_size) * static_cast<size_t>(o.mu_s_size) * grid_dirs * 2 * n, 0.0);
   std::vector<double>& irradiance = t.irradiance[static_cast<size_t>(k - 1)];
   irradiance.assign(static_cast<size_t>(o.mu_s_size) * n, 0.0);
   sos::parallel_for(o.r_size, o.threads, [&](int ir) {
@@ -415,8 +414,8 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
         for (int a = 0; a < q.azimuths; ++a) {
           const int mirrored = a < half_azimuths ? a : q.azimuths - 1 - a;
           const double* l =
-              item_L + (m * static_cast<size_t>(half_azimuths) + static_cast<size_t>(mirrored)) *
-                           per_ray;
+              item_L +
+              (m * static_cast<size_t>(half_azimuths) + static_cast<size_t>(mirrored)) * per_ray;
           const size_t node = m * static_cast<size_t>(q.azimuths) + static_cast<size_t>(a);
           double* in = incident.data() + node;
           if (L.channels == 3) {
@@ -437,8 +436,8 @@ void scattering_density(Tables& t, const SphereRadiance& L, int k) {
         for (int c = 0; c < 2; ++c) {
           const double* p = phase[c].data() + dir * sphere_nodes;
           for (size_t i = 0; i < n; ++i) {
-            out[static_cast<size_t>(c) * n + i] = dot(p, incident.data() + i * sphere_nodes,
-                                                      sphere_nodes);
+            out[static_cast<size_t>(c) * n + i] =
+                dot(p, incident.data() + i * sphere_nodes, sphere_nodes);
           }
         }
       }
@@ -495,8 +494,8 @@ Result<ScatteringOrders> ScatteringOrders::create(const AtmosphereParams& params
   t->coefficients = {a.rayleigh_scattering_per_m, a.mie_scattering_per_m, a.mie_extinction_per_m,
                      a.ozone_absorption_per_m,    a.ground_albedo,        a.solar_irradiance};
   t->columns = std::make_unique<sos::ColumnTable>(params, t->shell, o.transmittance_r_size,
-                                                  o.transmittance_mu_size,
-                                                  o.transmittance_samples, o.threads);
+                                                  o.transmittance_mu_size, o.transmittance_samples,
+                                                  o.threads);
   t->cost.transmittance_seconds = seconds_since(begin);
   t->density.resize(static_cast<size_t>(o.max_orders - 1));
   t->irradiance.resize(static_cast<size_t>(o.max_orders - 1));
@@ -520,8 +519,7 @@ OrdersRadiance ScatteringOrders::trace(const glm::dvec3& position_m, const glm::
   result.orders.assign(static_cast<size_t>(orders), std::vector<double>(n, 0.0));
   result.total.assign(n, 0.0);
   result.transmittance.assign(n, 1.0);
-  const auto segment =
-      atmosphere_segment(position_m, direction, t.shell.bottom_m, t.shell.top_m);
+  const auto segment = atmosphere_segment(position_m, direction, t.shell.bottom_m, t.shell.top_m);
   if (segment) {
     result.meets_ground = segment->meets_ground;
     const double nu = clamp_cosine(glm::dot(direction, sun));
@@ -551,10 +549,10 @@ OrdersRadiance ScatteringOrders::trace(const glm::dvec3& position_m, const glm::
                                 density_value.data());
             std::vector<double>& out = result.orders[static_cast<size_t>(k - 1)];
             for (size_t i = 0; i < n; ++i) {
-              out[i] += v.weight_m * T[i] *
-                        (v.density.rayleigh_m * coefficients.rayleigh_scattering[i] *
-                             density_value[i] +
-                         v.density.mie_m * coefficients.mie_scattering[i] * density_value[n + i]);
+              out[i] +=
+                  v.weight_m * T[i] *
+                  (v.density.rayleigh_m * coefficients.rayleigh_scattering[i] * density_value[i] +
+                   v.density.mie_m * coefficients.mie_scattering[i] * density_value[n + i]);
             }
           }
         });

@@ -62,9 +62,7 @@ AxisWeight axis_weight(double x, int size) {
   return {i, s - i};
 }
 
-double Shell::rho(double r) const {
-  return safe_sqrt((r - bottom_m) * (r + bottom_m));
-}
+double Shell::rho(double r) const { return safe_sqrt((r - bottom_m) * (r + bottom_m)); }
 double Shell::r_of_x(double x) const {
   const double rho = x * horizon_m;
   return std::sqrt(rho * rho + bottom_m * bottom_m);
@@ -72,20 +70,27 @@ double Shell::r_of_x(double x) const {
 double Shell::x_of_r(double r) const { return rho(std::clamp(r, bottom_m, top_m)) / horizon_m; }
 double Shell::horizon_mu(double r) const { return -rho(std::max(r, bottom_m)) / r; }
 
-SunAxis::SunAxis(double min_sun_cosine) {
-  // x^3 + x - 2 mu = 0 has one real root (Cardano).
-  const double mu = min_sun_cosine;
-  const double s = std::sqrt(mu * mu + 1.0 / 27.0);
-  x_min = std::cbrt(mu + s) + std::cbrt(mu - s);
+namespace {
+
+// The real root of x + c x^3 = y (one: the left side is increasing), by
+// Cardano's formula for x^3 + p x + q = 0 with p = 1 / c, q = -y / c.
+double solve_cubic(double c, double y) {
+  const double p = 1.0 / c, q = -y / c;
+  const double s = std::sqrt(q * q / 4.0 + p * p * p / 27.0);
+  return std::cbrt(-q / 2.0 + s) + std::cbrt(-q / 2.0 - s);
 }
+
+}  // namespace
+
+SunAxis::SunAxis(double min_sun_cosine)
+    : scale((1.0 - kCentre) / (1.0 + kCubic)),
+      x_min(solve_cubic(kCubic, (min_sun_cosine - kCentre) / scale)) {}
 double SunAxis::mu_s_of_u(double u) const {
   const double x = x_min + (1.0 - x_min) * u;
-  return 0.5 * (x + x * x * x);
+  return kCentre + scale * (x + kCubic * x * x * x);
 }
 double SunAxis::u_of_mu_s(double mu_s) const {
-  const double s = std::sqrt(mu_s * mu_s + 1.0 / 27.0);
-  const double x = std::cbrt(mu_s + s) + std::cbrt(mu_s - s);
-  return (x - x_min) / (1.0 - x_min);
+  return (solve_cubic(kCubic, (mu_s - kCentre) / scale) - x_min) / (1.0 - x_min);
 }
 
 ColumnTable::ColumnTable(const AtmosphereParams& params, const Shell& shell, int r_size,
@@ -101,8 +106,9 @@ ColumnTable::ColumnTable(const AtmosphereParams& params, const Shell& shell, int
       // The law of cosines for the ray of length d ending on the top sphere;
       // top^2 - r^2 is formed as a product (never a difference of squares).
       const double mu =
-          d <= 0.0 ? 1.0
-                   : clamp_cosine(((shell_.top_m - r) * (shell_.top_m + r) - d * d) / (2.0 * r * d));
+          d <= 0.0
+              ? 1.0
+              : clamp_cosine(((shell_.top_m - r) * (shell_.top_m + r) - d * d) / (2.0 * r * d));
       const ColumnDensity c = column_density(params, r, mu, d, samples);
       columns_[static_cast<size_t>(ir * mu_size_ + imu)] = {c.rayleigh_m, c.mie_m, c.ozone_m};
     }

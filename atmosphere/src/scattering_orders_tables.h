@@ -46,10 +46,17 @@ struct Shell {
   double horizon_mu(double r) const;
 };
 
-// Sun cosines: mu_s = (x + x^3) / 2, x uniform over [x_min, 1]: spacing at the
-// horizon a third of that at the zenith, where the sky changes slowly with the
-// sun. x_min is where mu_s = min_sun_cosine.
+// Sun cosines: mu_s = m0 + a (x + c x^3), x uniform over [x_min, 1], densest at
+// mu_s = m0 (the sun 4.6 degrees down): the twilight band, where the lit part
+// of the shell shrinks fast as the sun sets, changes the scattering density
+// much faster than a high sun does (at 16 nodes uniform in (x + x^3) / 2, the
+// twilight zenith's order 2 moved by 2x between 16 and 32 nodes). With c = 4
+// the spacing at m0 is 1/13 of that at the zenith; a makes mu_s(1) = 1 and
+// x_min puts mu_s(x_min) at min_sun_cosine.
 struct SunAxis {
+  static constexpr double kCentre = -0.08;
+  static constexpr double kCubic = 4.0;
+  double scale;
   double x_min;
   explicit SunAxis(double min_sun_cosine);
   double mu_s_of_u(double u) const;  // u in [0, 1]
@@ -113,9 +120,8 @@ struct ScatteringOrders::Tables {
 
   size_t density_index(int ir, int imu, int imus, int iaz) const {
     const ScatteringOrdersOptions& o = options;
-    return static_cast<size_t>((((ir * o.mu_size + imu) * o.mu_s_size + imus) * o.azimuth_size +
-                                iaz) *
-                               2) *
+    return static_cast<size_t>(
+               (((ir * o.mu_size + imu) * o.mu_s_size + imus) * o.azimuth_size + iaz) * 2) *
            wavelengths;
   }
 };

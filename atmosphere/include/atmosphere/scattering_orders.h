@@ -50,24 +50,24 @@ namespace atmosphere {
 
 struct ScatteringOrdersOptions {
   std::vector<double> wavelengths_nm = {440.0, 550.0, 680.0};  // nm, in [360, 830], 1..64 of them
-  int max_orders = 5;  // orders 1..max_orders, [1, 32]
+  int max_orders = 5;                                          // orders 1..max_orders, [1, 32]
   // The 4D grid of the scattering density J_k (k >= 2):
   int r_size = 32;        // radius, uniform in sqrt(r^2 - bottom^2) (Bruneton's rho), >= 2
   int mu_size = 32;       // view zenith cosine, uniform in [-1, 1] (J is smooth in w), >= 2
-  int mu_s_size = 16;     // sun zenith cosine over [min_sun_cosine, 1], denser near 0, >= 2
+  int mu_s_size = 32;     // sun zenith cosine over [min_sun_cosine, 1], densest at twilight, >= 2
   int azimuth_size = 12;  // view-sun azimuth, uniform in [0, pi] (both ends), >= 2
   // The directional quadrature of J_k's sphere integral and E_k's hemisphere
   // integral: Gauss-Legendre in mu', half the nodes below the local horizon and
   // half above it; midpoint in azimuth over [0, 2 pi).
-  int sphere_mu_size = 32;       // even, >= 4
-  int sphere_azimuth_size = 32;  // even, >= 4
+  int sphere_mu_size = 24;       // even, >= 4
+  int sphere_azimuth_size = 24;  // even, >= 4
   // Quadrature nodes along each precomputed ray (L_k at the sphere's nodes) and
   // along trace()'s view ray (each part split by the planet's shadow gets them).
-  int ray_samples = 96;     // >= 4
+  int ray_samples = 64;     // >= 4
   int trace_samples = 256;  // >= 4
   // Below this sun cosine J_k and E_k take their value at it (grid clamping;
   // at -0.2, 101.5 degrees, the sun is > 11 degrees below every point's
-  // horizon in a 60 km shell, and the light left is negligible). In [-1, 0).
+  // horizon in a 60 km shell, and the light left is negligible). In [-1, -0.1].
   double min_sun_cosine = -0.2;
   // The column-density table behind T_sun (radius x zenith cosine).
   int transmittance_r_size = 128;   // >= 2
@@ -93,8 +93,8 @@ struct OrdersRadiance {
 
 // Seconds the precomputation took (wall time, all threads).
 struct ScatteringOrdersCost {
-  double transmittance_seconds = 0.0;   // the column-density table
-  std::vector<double> order_seconds;    // [k - 1]: L_k on the sphere, then J_{k+1}, E_{k+1}
+  double transmittance_seconds = 0.0;  // the column-density table
+  std::vector<double> order_seconds;   // [k - 1]: L_k on the sphere, then J_{k+1}, E_{k+1}
   double total_seconds = 0.0;
 };
 
