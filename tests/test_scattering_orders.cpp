@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <glm/geometric.hpp>
 #include <vector>
@@ -239,14 +240,18 @@ TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
 
 TEST(ScatteringOrders, ConvergesWithTheGrid) {
   // Orders 2 and 3 at the default grid (N) against half its nodes in every
-  // dimension (N/2). The guards are the measured changes (on this toolchain, at
-  // the commit that added them) rounded up by about 1.5x: a regression guard,
-  // not a derived bound. The change also bounds the default grid's error, as in
-  // the brute-force test.
+  // dimension (N/2). The guards are the largest change over the 3 wavelengths,
+  // measured on this toolchain when they were set, times about 1.5: a regression
+  // guard, not a derived bound. The change also bounds the default grid's error,
+  // as in the brute-force test (the error at N is at most the change from N/2
+  // for a method converging at order >= 1).
+  //   measured (order 2, order 3):  noon 0.16%, 0.86%   sunset 3.4%, 3.2%
+  //                                 twilight 8.3%, 10.5%   nadir 0.62%, 0.34%
   const ScatteringOrders& fine = earth_default();
   const ScatteringOrders coarse = build(earth_preset(), halved(with_orders(3)));
-  const double guard[2] = {0.5, 0.5};
-  for (const View& v : kViews) {
+  const double guard[4][2] = {{0.003, 0.015}, {0.05, 0.05}, {0.125, 0.16}, {0.01, 0.006}};
+  for (size_t view = 0; view < 4; ++view) {
+    const View& v = kViews[view];
     const OrdersRadiance a = fine.trace(camera(v), view_dir(v), sun_dir(v));
     const OrdersRadiance b = coarse.trace(camera(v), view_dir(v), sun_dir(v));
     for (int k = 2; k <= 3; ++k) {
@@ -255,10 +260,57 @@ TEST(ScatteringOrders, ConvergesWithTheGrid) {
         const double change = std::abs(b.orders[static_cast<size_t>(k - 1)][i] / fine_k - 1.0);
         std::printf("%s, order %d, %.0f nm: N %.6e, change from N/2 %.2f%%\n", v.name, k,
                     fine.options().wavelengths_nm[i], fine_k, 100.0 * change);
-        EXPECT_LT(change, guard[k - 2]) << v.name << " order " << k << " " << i;
+        EXPECT_LT(change, guard[view][k - 2]) << v.name << " order " << k << " " << i;
       }
     }
   }
+}
+
+TEST(ScatteringOrders, ColumnTableIsSecondOrder) {
+  // The bilinear column table behind T_sun against a 4096-node march, at 2000
+  // pseudo-random rays that miss the ground, where T > 1e-4 at 550 nm (the
+  // optical depth error is T's relative error): halving the table's nodes in
+  // both dimensions must multiply the error by > 3 (bilinear interpolation is
+  // second order: 4x), and the default table's largest error is printed for the
+  // header's documentation.
+  const AtmosphereParams p = earth_preset();
+  const SampledAtmosphere a = sample_atmosphere(p, {550.0});
+  const ScatteringOrdersOptions o;
+  const double H =
+      std::sqrt((p.top_radius_m - p.bottom_radius_m) * (p.top_radius_m + p.bottom_radius_m));
+  const sos::Shell shell{p.bottom_radius_m, p.top_radius_m, H};
+  const sos::ColumnTable fine(p, shell, o.transmittance_r_size, o.transmittance_mu_size,
+                              o.transmittance_samples, 0);
+  const sos::ColumnTable coarse(p, shell, o.transmittance_r_size / 2, o.transmittance_mu_size / 2,
+                                o.transmittance_samples, 0);
+  double error_fine = 0.0, error_coarse = 0.0, mean_fine = 0.0;
+  int count = 0;
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  while (count < 2000) {
+    const double altitude = (p.top_radius_m - p.bottom_radius_m) * uniform() * uniform();
+    const double r = p.bottom_radius_m + altitude;
+    const double mu = -0.3 + 1.3 * uniform();
+    if (ray_meets_ground(r, mu, p.bottom_radius_m)) continue;
+    const double exact =
+        optical_depth(a, column_density(p, r, mu, distance_to_top(r, mu, p.top_radius_m), 4096))[0];
+    if (exact > -std::log(1e-4)) continue;
+    ++count;
+    const double e_fine = std::abs(optical_depth(a, fine.lookup(r, mu))[0] - exact);
+    error_fine = std::max(error_fine, e_fine);
+    mean_fine += e_fine / 2000.0;
+    error_coarse =
+        std::max(error_coarse, std::abs(optical_depth(a, coarse.lookup(r, mu))[0] - exact));
+  }
+  std::printf(
+      "column table, 550 nm, T > 1e-4: %d x %d max |d tau| %.2e (mean %.2e), %d x %d %.2e\n",
+      o.transmittance_r_size, o.transmittance_mu_size, error_fine, mean_fine,
+      o.transmittance_r_size / 2, o.transmittance_mu_size / 2, error_coarse);
+  EXPECT_GT(error_coarse / error_fine, 3.0);
+  EXPECT_LT(error_fine, 1e-3);  // a guard: 6.5e-4 measured
 }
 
 TEST(ScatteringOrders, DeterministicWhateverTheThreadCount) {

@@ -52,7 +52,10 @@ struct Shell {
 // much faster than a high sun does (at 16 nodes uniform in (x + x^3) / 2, the
 // twilight zenith's order 2 moved by 2x between 16 and 32 nodes). With c = 4
 // the spacing at m0 is 1/13 of that at the zenith; a makes mu_s(1) = 1 and
-// x_min puts mu_s(x_min) at min_sun_cosine.
+// x_min puts mu_s(x_min) at min_sun_cosine. Measured (earth, 550 nm, order 2,
+// the other dimensions at their defaults), the change from 64 to 96 nodes:
+// twilight zenith 0.26%, sunset horizon 0.18%, noon zenith 0.005%; from 32 to
+// 64: 3.3%, 1.0%, 0.01%.
 struct SunAxis {
   static constexpr double kCentre = -0.08;
   static constexpr double kCubic = 4.0;
@@ -68,7 +71,10 @@ struct SunAxis {
 // mapping: x_r = rho / H, x_mu = (d - d_min) / (d_max - d_min) with d the
 // distance to the top, d_min = top - r, d_max = rho + H, nodes on both edges.
 // Bilinear in (x_r, x_mu): the column is nearly linear in d along an x_r line,
-// which is what keeps the horizon accurate.
+// which is what keeps the horizon accurate. Measured at the default 128 x 512
+// with 256 nodes per entry (earth, 550 nm, 2000 rays where T > 1e-4, against a
+// 4096-node march; tests/test_scattering_orders.cpp): max |d tau| 6.5e-4, mean
+// 1.5e-5, i.e. T within 0.065%; 64 x 256 gives 4.0e-3 (second order).
 class ColumnTable {
  public:
   ColumnTable(const AtmosphereParams& params, const Shell& shell, int r_size, int mu_size,

@@ -54,7 +54,7 @@ struct ScatteringOrdersOptions {
   // The 4D grid of the scattering density J_k (k >= 2):
   int r_size = 32;        // radius, uniform in sqrt(r^2 - bottom^2) (Bruneton's rho), >= 2
   int mu_size = 32;       // view zenith cosine, uniform in [-1, 1] (J is smooth in w), >= 2
-  int mu_s_size = 32;     // sun zenith cosine over [min_sun_cosine, 1], densest at twilight, >= 2
+  int mu_s_size = 64;     // sun zenith cosine over [min_sun_cosine, 1], densest at twilight, >= 2
   int azimuth_size = 12;  // view-sun azimuth, uniform in [0, pi] (both ends), >= 2
   // The directional quadrature of J_k's sphere integral and E_k's hemisphere
   // integral: Gauss-Legendre in mu', half the nodes below the local horizon and
