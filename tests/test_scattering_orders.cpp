@@ -157,13 +157,40 @@ TEST(ScatteringOrders, Order1MatchesTheReference) {
   }
 }
 
-// Order 2 by brute force over the reference: in a constant-density Rayleigh
-// shell with a black ground, L_2(x, w) = integral_0^D exp(-sigma t) sigma
-// integral_sphere p(w . w') L_1(y, w') dw' dt with y = x + t w, and L_1 the
-// reference's single scattering from y (no ground, no sun disk). Midpoint rules
-// in t, in mu' on each side of y's horizon, and in azimuth, with n nodes.
+// Order 2 by brute force over the reference, in a constant-density Rayleigh
+// shell over a Lambertian ground of albedo rho:
+//   L_2(x, w) = integral_0^D exp(-sigma t) sigma S(y) dt
+//               + exp(-sigma D) rho / pi E_2(g)          (if the ray meets the ground at g)
+//   S(y) = integral_sphere p(w . w') L_1(y, w') dw',  E_2(g) = integral_hemisphere L_1(g, w') mu'
+//   dw'
+// with y = x + t w and L_1 the reference's single scattering plus its directly
+// lit ground (no sun disk). Midpoint rules in t, in mu' on each side of y's
+// horizon, and in azimuth, with n nodes.
+glm::dvec3 local_direction(const glm::dvec3& z, double mu, double phi) {
+  const glm::dvec3 e1 = glm::normalize(
+      glm::cross(z, std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  const glm::dvec3 e2 = glm::cross(z, e1);
+  const double sine = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  return mu * z + sine * (std::cos(phi) * e1 + std::sin(phi) * e2);
+}
+
+// integral over mu' in [lo, hi] and the azimuth of f(mu', w') at y.
+template <class F>
+double midpoint_directions(const glm::dvec3& z, double lo, double hi, int n_mu, int n_az, F&& f) {
+  const double dmu = (hi - lo) / n_mu;
+  double sum = 0.0;
+  for (int im = 0; im < n_mu; ++im) {
+    const double mu = lo + (im + 0.5) * dmu;
+    for (int ia = 0; ia < n_az; ++ia) {
+      sum += f(mu, local_direction(z, mu, (ia + 0.5) * 2.0 * kPi / n_az)) * dmu * 2.0 * kPi / n_az;
+    }
+  }
+  return sum;
+}
+
 double brute_force_order2(const ReferenceIntegrator& ref, const AtmosphereParams& p, double sigma,
-                          const glm::dvec3& x, const glm::dvec3& w, const glm::dvec3& s, int n) {
+                          double albedo, const glm::dvec3& x, const glm::dvec3& w,
+                          const glm::dvec3& s, int n) {
   const auto segment = atmosphere_segment(x, w, p.bottom_radius_m, p.top_radius_m);
   const int n_t = n, n_mu = n / 2, n_az = n;
   const double dt = (segment->end_m - segment->start_m) / n_t;
@@ -172,28 +199,24 @@ double brute_force_order2(const ReferenceIntegrator& ref, const AtmosphereParams
     const double t = segment->start_m + (it + 0.5) * dt;
     const glm::dvec3 y = x + t * w;
     const double r = glm::length(y);
-    const glm::dvec3 z = y / r;
-    const glm::dvec3 e1 = glm::normalize(
-        glm::cross(z, std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
-    const glm::dvec3 e2 = glm::cross(z, e1);
-    const double mu_h =
-        -std::sqrt(std::max(0.0, 1.0 - (p.bottom_radius_m / r) * (p.bottom_radius_m / r)));
-    double in = 0.0;
-    for (int half = 0; half < 2; ++half) {
-      const double lo = half ? mu_h : -1.0, hi = half ? 1.0 : mu_h;
-      const double dmu = (hi - lo) / n_mu;
-      for (int im = 0; im < n_mu; ++im) {
-        const double mu = lo + (im + 0.5) * dmu;
-        const double sine = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-        for (int ia = 0; ia < n_az; ++ia) {
-          const double phi = (ia + 0.5) * 2.0 * kPi / n_az;
-          const glm::dvec3 wi = mu * z + sine * (std::cos(phi) * e1 + std::sin(phi) * e2);
-          const double l1 = ref.trace(y, wi, s).radiance[0];
-          in += rayleigh_phase(glm::dot(w, wi)) * l1 * dmu * 2.0 * kPi / n_az;
-        }
-      }
-    }
+    const double b = p.bottom_radius_m / r;
+    const double mu_h = -std::sqrt(std::max(0.0, 1.0 - b * b));
+    const auto in_scattered = [&](double, const glm::dvec3& wi) {
+      return rayleigh_phase(glm::dot(w, wi)) * ref.trace(y, wi, s).radiance[0];
+    };
+    const double in = midpoint_directions(y / r, -1.0, mu_h, n_mu, n_az, in_scattered) +
+                      midpoint_directions(y / r, mu_h, 1.0, n_mu, n_az, in_scattered);
     sum += std::exp(-sigma * (t - segment->start_m)) * sigma * in * dt;
+  }
+  if (segment->meets_ground) {
+    // A centimetre above the ground point, so that the upward rays start
+    // clearly in the air.
+    const glm::dvec3 z = glm::normalize(x + segment->end_m * w);
+    const glm::dvec3 g = (p.bottom_radius_m + 0.01) * z;
+    const double e2 = midpoint_directions(
+        z, 0.0, 1.0, n_mu, n_az,
+        [&](double mu, const glm::dvec3& wi) { return mu * ref.trace(g, wi, s).radiance[0]; });
+    sum += std::exp(-sigma * (segment->end_m - segment->start_m)) * albedo / kPi * e2;
   }
   return sum;
 }
@@ -207,6 +230,8 @@ TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
   AtmosphereParams p;
   p.rayleigh = RayleighMedium{SpectrumSpec::constant(kSigma), DensityProfile::constant()};
   p.solar_irradiance = SpectrumSpec::constant(1.5);
+  constexpr double kAlbedo = 0.3;
+  p.ground_albedo = SpectrumSpec::constant(kAlbedo);
   const std::vector<double> nm = {550.0};
   const ScatteringOrders fine = build(p, with_orders(2, nm));
   const ScatteringOrders coarse = build(p, halved(with_orders(2, nm)));
@@ -215,7 +240,6 @@ TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
   ro.view_samples = 64;
   ro.shadow_samples = 32;  // constant density: the shadow column is exact for any count
   ro.sun_disk = false;
-  ro.ground = false;
   const ReferenceIntegrator ref(p, ro);
   const View views[] = {
       {"zenith, sun 30 deg", 1.0, 90.0, 0.0, 30.0},
@@ -226,8 +250,8 @@ TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
     const glm::dvec3 x = camera(v), w = view_dir(v), s = sun_dir(v);
     const double sos_fine = fine.trace(x, w, s).orders[1][0];
     const double sos_coarse = coarse.trace(x, w, s).orders[1][0];
-    const double bf_coarse = brute_force_order2(ref, p, kSigma, x, w, s, 12);
-    const double bf_fine = brute_force_order2(ref, p, kSigma, x, w, s, 24);
+    const double bf_coarse = brute_force_order2(ref, p, kSigma, kAlbedo, x, w, s, 12);
+    const double bf_fine = brute_force_order2(ref, p, kSigma, kAlbedo, x, w, s, 24);
     const double tolerance = std::abs(sos_fine - sos_coarse) + std::abs(bf_fine - bf_coarse);
     std::printf(
         "%s: SOS %.6e (N/2 %.6e), brute force %.6e (n/2 %.6e): rel. diff %.2e, bound %.2e\n",
