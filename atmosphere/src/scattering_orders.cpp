@@ -254,7 +254,7 @@ glm::dvec3 direction(double mu, double azimuth) {
 }
 
 // L_k at the sphere's nodes for every grid radius and sun cosine, laid out as
-// [(((ir * mu_s + imus) * sphere_mu + m) * half_azimuths + n) * channels + c) * wavelengths + i]
+// [((((ir * mu_s + imus) * sphere_mu + m) * half_azimuths + n) * channels + c) * wavelengths + i]
 // with half_azimuths = sphere_azimuth_size / 2 (L is symmetric about the sun's
 // vertical plane, so azimuth n and sphere_azimuth_size - 1 - n are equal).
 // Order 1 has 3 channels: the Rayleigh and Mie in-scattering without their

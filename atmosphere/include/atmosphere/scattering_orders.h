@@ -37,6 +37,20 @@
 //
 // Every result is deterministic whatever the thread count: each grid value is
 // computed by one thread from inputs fixed before its pass.
+//
+// Accuracy (tests/test_scattering_orders.cpp, earth, 440/550/680 nm):
+//   - order 1 matches ReferenceIntegrator::trace (single scattering + ground)
+//     to 1e-4 relative, within the bound the column table's error gives;
+//   - order 2 matches a brute-force integral over the reference (constant
+//     Rayleigh shell, albedo 0.3) to 0.25%;
+//   - the change of orders 2 and 3 from half the default nodes in every
+//     dimension (which bounds the default's error): noon zenith < 1%, nadir
+//     from 100 km < 1%, sunset horizon < 3.5%, twilight zenith (sun -4 deg)
+//     < 11%; the sun-cosine axis dominates at low sun (32 -> 64 nodes moved the
+//     twilight zenith 3.3%, 64 -> 96 0.26%).
+// Cost (default grid, one core of a shared 2-core machine): the column table
+// 0.4 s; order 1 (L_1, then J_2 and E_2) 3.8 s; each later order 6.3 s at one
+// wavelength, plus 0.8 s per further wavelength (the geometry is shared).
 #pragma once
 
 #include <glm/vec3.hpp>
