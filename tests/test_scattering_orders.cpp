@@ -362,7 +362,8 @@ TEST(ScatteringOrders, OrdersDecreaseAndMultipleScatteringSharesForEarth) {
   std::printf("precompute (%zu wavelengths): columns %.2f s, orders",
               sos.options().wavelengths_nm.size(), cost.transmittance_seconds);
   for (double t : cost.order_seconds) std::printf(" %.2f", t);
-  std::printf(" s, total %.2f s\n", cost.total_seconds);
+  std::printf(" s, total %.2f s; tables %.1f MB\n", cost.total_seconds,
+              static_cast<double>(cost.table_bytes) / 1e6);
   for (const View& v : kViews) {
     const OrdersRadiance r = sos.trace(camera(v), view_dir(v), sun_dir(v));
     std::printf("%s\n", v.name);

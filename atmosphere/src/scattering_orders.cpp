@@ -506,6 +506,11 @@ Result<ScatteringOrders> ScatteringOrders::create(const AtmosphereParams& params
     t->cost.order_seconds.push_back(seconds_since(order_begin));
   }
   t->cost.total_seconds = seconds_since(begin);
+  t->cost.table_bytes =
+      static_cast<size_t>(o.transmittance_r_size * o.transmittance_mu_size) * 3 * sizeof(double);
+  for (size_t k = 0; k < t->density.size(); ++k) {
+    t->cost.table_bytes += (t->density[k].size() + t->irradiance[k].size()) * sizeof(double);
+  }
   return ScatteringOrders(std::move(t));
 }
 

@@ -53,6 +53,7 @@
 // wavelength, plus 0.8 s per further wavelength (the geometry is shared).
 #pragma once
 
+#include <cstddef>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <vector>
@@ -110,6 +111,11 @@ struct ScatteringOrdersCost {
   double transmittance_seconds = 0.0;  // the column-density table
   std::vector<double> order_seconds;   // [k - 1]: L_k on the sphere, then J_{k+1}, E_{k+1}
   double total_seconds = 0.0;
+  // Bytes the kept tables hold: 8 x r x mu x mu_s x azimuth x 2 media x
+  // wavelengths per order >= 2 (38 MB per order at the defaults and 3
+  // wavelengths), plus the column table; the precomputation briefly needs
+  // about as much again for L_k at the sphere's nodes.
+  size_t table_bytes = 0;
 };
 
 class ScatteringOrders {
