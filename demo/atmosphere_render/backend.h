@@ -60,6 +60,10 @@ struct RenderOptions {
   // defaults and its own flags. A backend without such knobs refuses it in
   // check_options().
   std::optional<atmosphere::RenderQuality> quality;
+  // --scattering-orders as given ("1", "N", "all"); nothing: the backend's
+  // default (gpu: every order, through its multiple-scattering table;
+  // reference: 1, the reference integrator). Each backend checks what it takes.
+  std::optional<std::string> scattering_orders;
   // Exposure (cd^-1 m^2) for a backend that also produces tone-mapped 8-bit output.
   double exposure = atmosphere::kDefaultExposure;
   // Called now and then with the fraction done, in [0, 1], from the calling

@@ -141,6 +141,12 @@ class GpuBackend final : public Backend {
   }
 
   Status check_options(const RenderOptions& options) const override {
+    if (options.scattering_orders && *options.scattering_orders != "1" &&
+        *options.scattering_orders != "all") {
+      return atmosphere::Error{"--scattering-orders: '" + *options.scattering_orders +
+                               "' is not valid for the gpu backend; valid: 1 (single "
+                               "scattering) or all (the multiple-scattering table, the default)"};
+    }
     Status s = check_int_range("--gpu-view-samples", view_samples_, 1, 1024);
     if (s && options.wavelengths) {
       s = check_int_range("--wavelengths", *options.wavelengths, 1,
@@ -183,6 +189,9 @@ class GpuBackend final : public Backend {
     frame.draw.shadow = shadow;
     quality.apply(frame.composite);
     frame.composite.shadow = shadow;
+    const bool multiple = options.scattering_orders.value_or("all") == "all";
+    frame.draw.multiple_scattering = multiple;
+    frame.composite.multiple_scattering = multiple;
     if (options.progress) options.progress(0.0);
 
     RenderOutput out;
@@ -211,9 +220,10 @@ class GpuBackend final : public Backend {
     // The table is built on the GPU, asynchronously: the report's time is
     // the passes' issue, not their run (bench_gpu_tables times that).
     std::snprintf(summary, sizeof summary,
-                  "%s, %d wavelengths, table %dx%dx%d built on the GPU (%s shaders)%s",
+                  "%s, %d wavelengths, %s, table %dx%dx%d built on the GPU (%s shaders)%s",
                   quality.colour.mode == ColourMode::kRgb ? "rgb" : "spectral", report.wavelengths,
-                  report.table_mu_size, report.table_r_size, report.bands,
+                  multiple ? "multiple scattering" : "single scattering", report.table_mu_size,
+                  report.table_r_size, report.bands,
                   report.table_compute_shader ? "compute" : "fragment", depth_note.c_str());
     out.summary = summary;
     return out;

@@ -57,13 +57,6 @@ class ReferenceBackend final : public Backend {
     render.add_option("--threads", threads_, "Worker threads (0: every hardware thread)")
         ->group(group)
         ->capture_default_str();
-    orders_option_ =
-        render
-            .add_option("--scattering-orders", orders_,
-                        "1: single scattering (the reference integrator); N >= 2 or all: the "
-                        "path tracer, orders 1..N or every order (sky only, no scene)")
-            ->group(group)
-            ->capture_default_str();
     samples_option_ =
         render
             .add_option("--samples", samples_,
@@ -75,10 +68,11 @@ class ReferenceBackend final : public Backend {
                        ->group(group);
   }
 
-  atmosphere::Result<ScatteringChoice> scattering() const {
-    return parse_scattering_choice(orders_option_->count() > 0 ? &orders_ : nullptr,
-                                   samples_option_->count() > 0 ? &samples_ : nullptr,
-                                   seed_option_->count() > 0 ? &seed_ : nullptr);
+  atmosphere::Result<ScatteringChoice> scattering(const RenderOptions& options) const {
+    return parse_scattering_choice(
+        options.scattering_orders ? &*options.scattering_orders : nullptr,
+        samples_option_->count() > 0 ? &samples_ : nullptr,
+        seed_option_->count() > 0 ? &seed_ : nullptr);
   }
 
   atmosphere::Status check_options(const RenderOptions& options) const override {
@@ -91,11 +85,11 @@ class ReferenceBackend final : public Backend {
     if (s) s = check_int_range("--shadow-samples", shadow_samples_, 1, 1 << 20);
     if (s) s = check_int_range("--threads", threads_, 0, 4096);
     if (!s) return s;
-    const auto choice = scattering();
+    const auto choice = scattering(options);
     if (!choice) return choice.status();
     if (choice->path_traced() && options.scene.kind != RenderScene::Kind::kNone) {
       return atmosphere::Error{
-          "--scattering-orders " + orders_ +
+          "--scattering-orders " + *options.scattering_orders +
           ": the path tracer renders the sky only; a scene (--scene demo, --scene-distance) "
           "needs --scattering-orders 1"};
     }
@@ -105,7 +99,7 @@ class ReferenceBackend final : public Backend {
   atmosphere::Result<RenderOutput> render(const atmosphere::AtmosphereParams& params,
                                           const atmosphere::SkyView& view,
                                           const RenderOptions& options) override {
-    const auto choice = scattering();
+    const auto choice = scattering(options);
     if (!choice) return atmosphere::Error{choice.message()};
     if (choice->path_traced()) return path_trace(params, view, options, *choice);
     atmosphere::ReferenceOptions reference;
@@ -184,10 +178,8 @@ class ReferenceBackend final : public Backend {
   int view_samples_ = 0;
   int shadow_samples_ = 0;
   int threads_ = 0;
-  std::string orders_ = "1";
   std::string samples_;
   std::string seed_;
-  CLI::Option* orders_option_ = nullptr;
   CLI::Option* samples_option_ = nullptr;
   CLI::Option* seed_option_ = nullptr;
 };

@@ -587,6 +587,11 @@ class Bench {
     atmosphere::CompositeOptions composite;
     q.apply(draw);
     q.apply(composite);
+    // Against the reference integrator: single scattering on both sides (the
+    // multiple-scattering table is measured by atmosphere-compare
+    // --scattering-orders all and tests/test_gpu_multiple_scattering.cpp).
+    draw.multiple_scattering = false;
+    composite.multiple_scattering = false;
 
     BenchRow row;
     row.config = config;

@@ -54,6 +54,7 @@ struct RenderArgs {
   std::string fog_file;
   std::string quality;       // --quality: a preset's name or a configuration's text
   std::string error_budget;  // --error-budget
+  std::string scattering_orders;
 
   struct Entry {
     BackendInfo info;
@@ -251,6 +252,7 @@ int run_render(CLI::App& app, RenderArgs& args) {
 
   RenderOptions options;
   options.exposure = args.exposure;
+  if (app.count("--scattering-orders") > 0) options.scattering_orders = args.scattering_orders;
   if (app.count("--wavelengths") > 0) {
     const atmosphere::Status s =
         check_int_range("--wavelengths", args.wavelengths, 1, kMaxWavelengthCount);
@@ -492,6 +494,10 @@ Command add_render_command(CLI::App& parent) {
                   "mean, p99 (relative luminance error, a fraction or N%), mean_de, p99_de "
                   "(CIEDE2000); e.g. mean=1%,p99_de=2")
       ->group(quality_group);
+  app->add_option("--scattering-orders", args->scattering_orders,
+                  "gpu: 1 (single scattering) or all (the multiple-scattering table, the "
+                  "default); reference: 1 (the reference integrator, the default), N >= 2 or "
+                  "all (the path tracer, orders 1..N or every order; sky only, no scene)");
   for (RenderArgs::Entry& entry : args->backends) entry.backend->add_options(*app);
 
   return Command{app, [app, args] { return run_render(*app, *args); }};
