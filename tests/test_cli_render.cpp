@@ -402,7 +402,8 @@ TEST_F(CliRender, DemoSceneRendersOnBothBackendsAlike) {
   const std::string view = "--scene demo --size 48x32 --sun-elevation 25 --sun-azimuth 120";
   std::string summary;
   // No --camera: the demo's default is the perspective camera.
-  const atmosphere::Image gpu = render_pfm(view, "gpu", &summary);
+  // Single scattering on both, as the reference integrator computes it.
+  const atmosphere::Image gpu = render_pfm(view + " --scattering-orders 1", "gpu", &summary);
   EXPECT_NE(summary.find("48x32 perspective, scene demo"), std::string::npos) << summary;
   const atmosphere::Image reference = render_pfm(view + kFast, "reference", &summary);
   EXPECT_NE(summary.find("scene demo"), std::string::npos) << summary;
@@ -417,7 +418,10 @@ TEST_F(CliRender, DemoSceneRendersOnBothBackendsAlike) {
 // outline, whose neighbours disagree, are left out).
 TEST_F(CliRender, DemoSceneGpuHasGeometryWhereTheRayCasterSeesIt) {
   const int w = 48, h = 32;
-  const std::string view = "--camera perspective --size 48x32 --sun-elevation 10";
+  // Single scattering: with the sky's light on it, the planet's ground beyond
+  // the scene can come within 2 % of the demo's ground.
+  const std::string view =
+      "--camera perspective --size 48x32 --sun-elevation 10 --scattering-orders 1";
   const atmosphere::Image scene = render_pfm(view + " --scene demo", "scene");
   const atmosphere::Image sky = render_pfm(view, "sky");
   ASSERT_EQ(scene.width, w);

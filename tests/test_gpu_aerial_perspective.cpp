@@ -73,7 +73,7 @@ const std::vector<Row>& suite() {
                 });
             Result<Image> actual =
                 composite_distance_scene(renderer.value(), view, distance, kSceneColour,
-                                     testing::single_scattering_composite());
+                                         testing::single_scattering_composite());
             if (!actual) {
               ADD_FAILURE() << actual.message();
               return out;
@@ -137,9 +137,8 @@ TEST(GpuAerialPerspective, GlFogModesMeetTheTargets) {
             reference.render(view, nullptr, {}, [&](const glm::dvec3&, const glm::dvec3&) {
               return std::optional<ScenePoint>(ScenePoint{distance, kSceneColour});
             });
-        Result<Image> actual =
-            composite_distance_scene(renderer.value(), view, distance, kSceneColour,
-                                     testing::single_scattering_composite());
+        Result<Image> actual = composite_distance_scene(
+            renderer.value(), view, distance, kSceneColour, testing::single_scattering_composite());
         ASSERT_TRUE(actual.ok()) << actual.message();
         const ImageDifference d = compare_images(*actual, expected);
         char what[96];

@@ -166,7 +166,10 @@ TEST(GpuMultipleScattering, SkyAgainstTheReferencePlusThePathTracer) {
               "ms_share", "p99_noise");
   for (const Case& c :
        {Case{0.0, 30.0, 0.0, 0.0}, Case{0.0, 2.0, 0.0, 0.0}, Case{100000.0, 30.0, 0.0, 0.0}}) {
-    const SkyView view = make_view(CameraModel::kFisheye, 16, 16, c.altitude_m, c.sun_deg, 30.0);
+    const SkyView view =
+        c.altitude_m > 60000.0
+            ? make_view(CameraModel::kEquirect, 16, 8, c.altitude_m, c.sun_deg, 30.0)
+            : make_view(CameraModel::kFisheye, 16, 16, c.altitude_m, c.sun_deg, 30.0);
     Image expected = reference.render(view);
     const PathTracer::Rendered ms = tracer.render(view);
     double total = 0.0, part = 0.0;
@@ -181,6 +184,7 @@ TEST(GpuMultipleScattering, SkyAgainstTheReferencePlusThePathTracer) {
         noise.push_back(luminance_of_linear_srgb(glm::dvec3(ms.standard_error.pixels[i])) / l);
       }
     }
+    ASSERT_FALSE(noise.empty());
     std::sort(noise.begin(), noise.end());
     Result<Image> actual = render_view(r.value(), view);
     ASSERT_TRUE(actual.ok()) << actual.message();

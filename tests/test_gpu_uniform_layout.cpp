@@ -57,10 +57,9 @@ std::vector<Member> atmosphere_members() {
   m.push_back({b + "atmosphere.transmittance_width", offset(u, a.transmittance_width)});
   m.push_back({b + "atmosphere.transmittance_height", offset(u, a.transmittance_height)});
   m.push_back({b + "atmosphere.band_count", offset(u, a.band_count)});
-  m.push_back({b + "atmosphere.multiple_scattering_width",
-               offset(u, a.multiple_scattering_width)});
-  m.push_back({b + "atmosphere.multiple_scattering_height",
-               offset(u, a.multiple_scattering_height)});
+  m.push_back({b + "atmosphere.multiple_scattering_width", offset(u, a.multiple_scattering_width)});
+  m.push_back(
+      {b + "atmosphere.multiple_scattering_height", offset(u, a.multiple_scattering_height)});
   const sh::FogParameters& f = u.fog;
   m.push_back({b + "fog.mode", offset(u, f.mode)});
   m.push_back({b + "fog.distance", offset(u, f.distance)});

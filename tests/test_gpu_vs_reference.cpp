@@ -59,7 +59,8 @@ const std::vector<Row>& suite() {
                          ? make_view(model, 48, 48, altitude, elevation, 30.0)
                          : make_view(model, 64, 32, altitude, elevation, 30.0);
           const Image ref = reference.render(row.view);
-          Result<Image> a = render_view(spectral.value(), row.view, testing::single_scattering_draw());
+          Result<Image> a =
+              render_view(spectral.value(), row.view, testing::single_scattering_draw());
           Result<Image> b = render_view(rgb.value(), row.view, testing::single_scattering_draw());
           if (!a || !b) {
             ADD_FAILURE() << a.message() << b.message();

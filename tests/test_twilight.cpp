@@ -128,7 +128,8 @@ Paths trace(const Ray& ray) {
     const sh::ViewParameters v = march_view(ray, shadow_march);
     sh::ViewRay view_ray;
     sh::get_camera_view_ray(s.uniforms, v, sh::vec3(ray.direction()), view_ray);
-    const glm::dvec3 l(sh::get_sky_radiance(s.uniforms, v, s.sampler, sh::sampler2DArray{}, view_ray));
+    const glm::dvec3 l(
+        sh::get_sky_radiance(s.uniforms, v, s.sampler, sh::sampler2DArray{}, view_ray));
     (shadow_march ? p.shadow_march : p.table) = l;
   }
   return p;

@@ -42,8 +42,7 @@ Status validate(const QualitySettings& q) {
   check("multiple_scattering_width", q.multiple_scattering_width, 2, 256);
   check("multiple_scattering_height", q.multiple_scattering_height, 2, 256);
   check("multiple_scattering_zenith_directions", q.multiple_scattering_zenith_directions, 1, 64);
-  check("multiple_scattering_azimuth_directions", q.multiple_scattering_azimuth_directions, 1,
-        64);
+  check("multiple_scattering_azimuth_directions", q.multiple_scattering_azimuth_directions, 1, 64);
   check("multiple_scattering_samples", q.multiple_scattering_samples, 2, 256);
   std::string text = error.str();
   if (text.empty()) return {};

@@ -65,9 +65,9 @@ namespace atmosphere {
 struct PathTracerOptions {
   // Distinct, in [360, 830] nm; each is traced by its own monochromatic paths.
   std::vector<double> wavelengths_nm = uniform_wavelengths(16);
-  int samples = 256;         // paths per wavelength per view ray, >= 2 (for the standard error)
-  std::uint64_t seed = 1;    // any value; a different seed gives independent paths
-  int max_orders = 0;        // 0: every order; N >= 1: a path stops after its N-th scattering
+  int samples = 256;       // paths per wavelength per view ray, >= 2 (for the standard error)
+  std::uint64_t seed = 1;  // any value; a different seed gives independent paths
+  int max_orders = 0;      // 0: every order; N >= 1: a path stops after its N-th scattering
   // The first order `radiance` counts, >= 1 (and <= max_orders unless that is
   // 0): 2 gives the multiple scattering alone, with its own standard error.
   int min_order = 1;

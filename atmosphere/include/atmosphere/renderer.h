@@ -222,7 +222,7 @@ struct CompositeOptions {
   ShadowMode shadow = ShadowMode::kTransmittanceTable;
   // Intervals along each view ray, [1, 1024], placed as DrawOptions::view_samples.
   int view_samples = 32;
-  int shadow_samples = 32;  // nodes along each shadow ray (kShadowMarch), [1, 1024]
+  int shadow_samples = 32;          // nodes along each shadow ray (kShadowMarch), [1, 1024]
   bool multiple_scattering = true;  // as DrawOptions::multiple_scattering
 };
 
@@ -258,12 +258,12 @@ struct RenderReport {
   // The multiple-scattering table was rebuilt (the atmosphere changed, and a
   // draw asked for multiple scattering).
   bool multiple_scattering_built = false;
-  bool colour_fit_built = false;      // the RGB mode's colour weights were refitted (rgb_weights.h)
-  bool uniforms_uploaded = false;     // the atmosphere's uniform buffer was re-sent
-  bool drawn = false;                 // the sky pass ran
-  bool composited = false;            // the composite pass ran
-  bool sky_view_built = false;  // the sky-view table was rebuilt (the sun or the altitude moved)
-  bool sky_view_used = false;   // the sky pass looked the sky up in it (else it marched)
+  bool colour_fit_built = false;   // the RGB mode's colour weights were refitted (rgb_weights.h)
+  bool uniforms_uploaded = false;  // the atmosphere's uniform buffer was re-sent
+  bool drawn = false;              // the sky pass ran
+  bool composited = false;         // the composite pass ran
+  bool sky_view_built = false;     // the sky-view table was rebuilt (the sun or the altitude moved)
+  bool sky_view_used = false;      // the sky pass looked the sky up in it (else it marched)
   bool aerial_volume_built = false;  // the aerial-perspective volume was rebuilt (the view moved)
   bool aerial_volume_used = false;   // the composite looked it up (else it marched per pixel)
   // composite() drew nothing: without aerial perspective and without a GL fog

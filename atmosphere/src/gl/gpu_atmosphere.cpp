@@ -126,8 +126,9 @@ Status GpuAtmosphere::update(const AtmosphereParams& params, const ColourSetting
 }
 
 Status GpuAtmosphere::update_multiple_scattering(const QualitySettings& quality,
-                                                RenderReport& report) {
-  if (!table_) return Error{"atmosphere renderer: the multiple-scattering table needs the atmosphere"};
+                                                 RenderReport& report) {
+  if (!table_)
+    return Error{"atmosphere renderer: the multiple-scattering table needs the atmosphere"};
   MultipleScatteringShape shape;
   shape.bands = table_->shape().bands;
   shape.width = quality.multiple_scattering_width;

@@ -28,12 +28,12 @@ struct PassBindings {
 
 // What a pass's program is compiled for (the shared source's compile-time
 // ATMOSPHERE_BANDS, ATMOSPHERE_RAYLEIGH, ATMOSPHERE_MIE, ATMOSPHERE_OZONE,
-// ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_MULTIPLE_SCATTERING, ATMOSPHERE_AERIAL_PERSPECTIVE, ATMOSPHERE_AERIAL_VOLUME,
-// ATMOSPHERE_SKY_VIEW_TABLE, ATMOSPHERE_CAMERA_MODEL and ATMOSPHERE_OUTPUT_MODE):
-// the number of bands of wavelengths, which media are present, whether the fog
-// medium is on, whether the march adds the multiple-scattering table, whether the composite has aerial perspective and whether it
-// looks it up in the aerial-perspective volume (else marches), whether the sky
-// pass looks the sky up in the sky-view table, the camera model and the output.
+// ATMOSPHERE_FOG_MEDIUM, ATMOSPHERE_MULTIPLE_SCATTERING, ATMOSPHERE_AERIAL_PERSPECTIVE,
+// ATMOSPHERE_AERIAL_VOLUME, ATMOSPHERE_SKY_VIEW_TABLE, ATMOSPHERE_CAMERA_MODEL and
+// ATMOSPHERE_OUTPUT_MODE): the number of bands of wavelengths, which media are present, whether the
+// fog medium is on, whether the march adds the multiple-scattering table, whether the composite has
+// aerial perspective and whether it looks it up in the aerial-perspective volume (else marches),
+// whether the sky pass looks the sky up in the sky-view table, the camera model and the output.
 struct PassVariant {
   int bands = 1;
   bool rayleigh = true;
@@ -82,8 +82,8 @@ Result<GlName> build_full_screen_program(const GlApi& gl, const std::string& fra
                                          const std::vector<std::pair<std::string, int>>& samplers);
 
 // The state a full-screen pass changes: program, vertex array, framebuffers,
-// viewport, the texture `units` and the multiple-scattering table's unit, the two uniform bindings, the raster state,
-// the depth function and mask, and (`blend`) the blend functions.
+// viewport, the texture `units` and the multiple-scattering table's unit, the two uniform bindings,
+// the raster state, the depth function and mask, and (`blend`) the blend functions.
 GlStateDeclaration full_screen_pass_state(const PassBindings& bindings, std::vector<int> units,
                                           bool blend);
 

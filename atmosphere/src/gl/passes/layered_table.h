@@ -35,10 +35,12 @@ class LayeredTableDraws {
   // `defines` plus ATMOSPHERE_TABLE_FIRST_BAND and ATMOSPHERE_TABLE_OUTPUTS
   // (the draw's first layer and its count), and their framebuffers on
   // `texture`'s layers.
-  static Result<LayeredTableDraws> create(
-      const GlApi& gl, const PassBindings& bindings, GLuint texture, const TableSize& size,
-      const std::string& fragment_name, const std::vector<std::string>& defines,
-      const std::vector<std::pair<std::string, int>>& samplers, const std::string& what);
+  static Result<LayeredTableDraws> create(const GlApi& gl, const PassBindings& bindings,
+                                          GLuint texture, const TableSize& size,
+                                          const std::string& fragment_name,
+                                          const std::vector<std::string>& defines,
+                                          const std::vector<std::pair<std::string, int>>& samplers,
+                                          const std::string& what);
 
   // Every draw, over the whole table; `bind` binds what the programs read (the
   // caller declares it in `declared`, which this adds its own state to). The

@@ -23,8 +23,7 @@ Result<MultipleScatteringPass> MultipleScatteringPass::create(
   pass.shape_ = shape;
   // The altitude rows and the ground's sky irradiance (multiple_scattering.glsl).
   const TableSize size{shape.width, shape.height + 1, shape.bands};
-  Result<GlName> texture =
-      make_table_texture(gl, bindings.multiple_scattering_unit(), size, what);
+  Result<GlName> texture = make_table_texture(gl, bindings.multiple_scattering_unit(), size, what);
   if (!texture) return Error{texture.message()};
   pass.texture_ = std::move(texture).value();
   const std::vector<std::string> defines = {
@@ -33,10 +32,9 @@ Result<MultipleScatteringPass> MultipleScatteringPass::create(
       "ATMOSPHERE_MS_ZENITH_DIRECTIONS " + std::to_string(shape.zenith_directions),
       "ATMOSPHERE_MS_AZIMUTH_DIRECTIONS " + std::to_string(shape.azimuth_directions),
       "ATMOSPHERE_MS_SAMPLES " + std::to_string(shape.samples)};
-  Result<LayeredTableDraws> draws =
-      LayeredTableDraws::create(gl, bindings, pass.texture_.get(), size,
-                                "multiple_scattering_table.frag.glsl", defines,
-                                {{"u_transmittance", bindings.texture_unit}}, what);
+  Result<LayeredTableDraws> draws = LayeredTableDraws::create(
+      gl, bindings, pass.texture_.get(), size, "multiple_scattering_table.frag.glsl", defines,
+      {{"u_transmittance", bindings.texture_unit}}, what);
   if (!draws) return Error{draws.message()};
   pass.draws_.emplace(std::move(draws).value());
   return pass;
@@ -58,8 +56,8 @@ void MultipleScatteringPass::build(GLuint atmosphere_buffer, GLuint transmittanc
 }
 
 std::vector<float> MultipleScatteringPass::read() const {
-  return read_table_texture(*gl_, bindings_.multiple_scattering_unit(),
-                            texture_.get(), {shape_.width, shape_.height + 1, shape_.bands});
+  return read_table_texture(*gl_, bindings_.multiple_scattering_unit(), texture_.get(),
+                            {shape_.width, shape_.height + 1, shape_.bands});
 }
 
 }  // namespace atmosphere::gl

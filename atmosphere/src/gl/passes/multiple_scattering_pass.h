@@ -29,9 +29,8 @@ struct MultipleScatteringShape {
   bool fog_medium = false;  // the fog medium scatters too
   bool operator==(const MultipleScatteringShape& o) const {
     return bands == o.bands && width == o.width && height == o.height &&
-           zenith_directions == o.zenith_directions &&
-           azimuth_directions == o.azimuth_directions && samples == o.samples &&
-           fog_medium == o.fog_medium;
+           zenith_directions == o.zenith_directions && azimuth_directions == o.azimuth_directions &&
+           samples == o.samples && fog_medium == o.fog_medium;
   }
   bool operator!=(const MultipleScatteringShape& o) const { return !(*this == o); }
 };

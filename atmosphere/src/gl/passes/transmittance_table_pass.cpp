@@ -80,8 +80,9 @@ Result<TransmittanceTablePass> TransmittanceTablePass::create(
     if (!program) return Error{program.message()};
     pass.compute_program_ = std::move(program).value();
   } else {
-    Result<LayeredTableDraws> draws = LayeredTableDraws::create(
-        gl, bindings, pass.texture_.get(), size, "transmittance_table.frag.glsl", defines, {}, what);
+    Result<LayeredTableDraws> draws =
+        LayeredTableDraws::create(gl, bindings, pass.texture_.get(), size,
+                                  "transmittance_table.frag.glsl", defines, {}, what);
     if (!draws) return Error{draws.message()};
     pass.draws_.emplace(std::move(draws).value());
   }
