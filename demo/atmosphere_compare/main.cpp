@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   int ms_samples = 512;
   int ms_wavelengths = 16;
   std::vector<std::string> ms_tables;
+  int ms_orders = 0;
   app.add_option("--size", fisheye_size, "Fisheye size (square), pixels")->capture_default_str();
   app.add_option("--equirect-size", equirect_size, "Equirect size WxH")->capture_default_str();
   app.add_option("--gpu-wavelengths", gpu_wavelengths, "Spectral mode wavelengths (one or more)")
@@ -105,6 +106,10 @@ int main(int argc, char** argv) {
   app.add_option("--ms-table", ms_tables,
                  "Multiple-scattering tables WxHxZxAxS (size, zenith and azimuth directions, "
                  "samples), one or more");
+  app.add_option("--ms-orders", ms_orders,
+                 "Path tracer: the highest order (0: every order), to measure orders 2..N")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   app.add_option("--ms-wavelengths", ms_wavelengths, "Path tracer wavelengths")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -218,6 +223,7 @@ int main(int argc, char** argv) {
   tracer_options.wavelengths_nm = uniform_wavelengths(ms_wavelengths);
   tracer_options.samples = ms_samples;
   tracer_options.min_order = 2;
+  tracer_options.max_orders = ms_orders == 1 ? 2 : ms_orders;
   tracer_options.sun_disk = false;
   tracer_options.view_samples = reference_view_samples;
   tracer_options.shadow_samples = reference_shadow_samples;
