@@ -33,6 +33,10 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
                         static_cast<std::size_t>(table.layers) * 4,
                     0.0f);
   const bool with_fog = uniforms.fog.mode == shader::kFogMedium;
+  // Hillaire's table, then each iteration from the table before it.
+  std::vector<float> previous;
+  shader::sampler2DArray previous_sampler;
+  bool iterate = false;
   const auto rows = [&](int first, int last) {
     for (int j = first; j < last; ++j) {
       for (int i = 0; i < table.width; ++i) {
@@ -45,8 +49,8 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
           shader::vec4 multiple;
           shader::vec4 sky_irradiance;
           shader::compute_multiple_scattering(
-              uniforms.atmosphere, uniforms.fog, uniforms.bands[k], transmittance, k, h, mu_s,
-              quality.multiple_scattering_zenith_directions,
+              uniforms.atmosphere, uniforms.fog, uniforms.bands[k], transmittance, previous_sampler,
+              iterate, k, h, mu_s, quality.multiple_scattering_zenith_directions,
               quality.multiple_scattering_azimuth_directions, quality.multiple_scattering_samples,
               with_fog, multiple, sky_irradiance);
           const shader::vec4 psi = irradiance ? sky_irradiance : multiple;
@@ -63,12 +67,20 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
   };
   int count = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   count = std::clamp(count, 1, table.height);
-  std::vector<std::thread> workers;
-  for (int t = 1; t < count; ++t) {
-    workers.emplace_back(rows, table.height * t / count, table.height * (t + 1) / count);
+  for (int pass = 0; pass <= quality.multiple_scattering_iterations; ++pass) {
+    if (pass > 0) {
+      previous = table.data;
+      previous_sampler = table.sampler();
+      previous_sampler.data = previous.data();
+      iterate = true;
+    }
+    std::vector<std::thread> workers;
+    for (int t = 1; t < count; ++t) {
+      workers.emplace_back(rows, table.height * t / count, table.height * (t + 1) / count);
+    }
+    rows(0, table.height / count);
+    for (std::thread& w : workers) w.join();
   }
-  rows(0, table.height / count);
-  for (std::thread& w : workers) w.join();
   table.build_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return table;

@@ -31,7 +31,8 @@ struct MultipleScatteringTable {
   shader::sampler2DArray sampler(int first_layer = 0) const;
 };
 
-// The table of QualitySettings' multiple_scattering_* knobs for the
+// The table (Hillaire's, then multiple_scattering_iterations passes of the
+// fixed-point iteration) of QualitySettings' multiple_scattering_* knobs for the
 // atmosphere block `uniforms` (its multiple_scattering_width and _height are
 // set from `quality`) and its transmittance table `transmittance`, on
 // `threads` threads (0: every hardware thread).

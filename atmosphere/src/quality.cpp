@@ -44,6 +44,7 @@ Status validate(const QualitySettings& q) {
   check("multiple_scattering_zenith_directions", q.multiple_scattering_zenith_directions, 1, 64);
   check("multiple_scattering_azimuth_directions", q.multiple_scattering_azimuth_directions, 1, 64);
   check("multiple_scattering_samples", q.multiple_scattering_samples, 2, 256);
+  check("multiple_scattering_iterations", q.multiple_scattering_iterations, 0, 8);
   std::string text = error.str();
   if (text.empty()) return {};
   text.pop_back();

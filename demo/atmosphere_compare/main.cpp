@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 1 << 24))
       ->capture_default_str();
   app.add_option("--ms-table", ms_tables,
-                 "Multiple-scattering tables WxHxZxAxS (size, zenith and azimuth directions, "
-                 "samples), one or more");
+                 "Multiple-scattering tables WxHxZxAxS[xI] (size, zenith and azimuth "
+                 "directions, samples, iterations), one or more");
   app.add_option("--ms-orders", ms_orders,
                  "Path tracer: the highest order (0: every order), to measure orders 2..N")
       ->check(CLI::Range(0, 1000))
@@ -177,13 +177,13 @@ int main(int argc, char** argv) {
   }
   for (const std::string& t : ms_tables) {
     QualitySettings q = quality;
-    if (std::sscanf(t.c_str(), "%dx%dx%dx%dx%d", &q.multiple_scattering_width,
-                    &q.multiple_scattering_height, &q.multiple_scattering_zenith_directions,
-                    &q.multiple_scattering_azimuth_directions,
-                    &q.multiple_scattering_samples) != 5 ||
-        !validate(q)) {
+    const int fields = std::sscanf(
+        t.c_str(), "%dx%dx%dx%dx%dx%d", &q.multiple_scattering_width, &q.multiple_scattering_height,
+        &q.multiple_scattering_zenith_directions, &q.multiple_scattering_azimuth_directions,
+        &q.multiple_scattering_samples, &q.multiple_scattering_iterations);
+    if (fields < 5 || !validate(q)) {
       std::fprintf(stderr,
-                   "atmosphere-compare: --ms-table must be WxHxZxAxS (quality.h's "
+                   "atmosphere-compare: --ms-table must be WxHxZxAxS[xI] (quality.h's "
                    "multiple_scattering_* knobs), got %s\n",
                    t.c_str());
       return 2;

@@ -5,6 +5,8 @@
 // ATMOSPHERE_MS_AZIMUTH_DIRECTIONS directions of ATMOSPHERE_MS_SAMPLES nodes
 // each, the sunlight from the transmittance table (the CPU build's maths,
 // multiple_scattering_table.cpp); the top row, the ground's sky irradiance.
+// ATMOSPHERE_MS_ITERATE: an iteration, reading the table before it
+// (u_multiple_scattering).
 #include "multiple_scattering.glsl"
 #include "uniforms.glsl"
 
@@ -21,7 +23,8 @@ void main() {
     vec4 multiple;
     vec4 sky_irradiance;
     compute_multiple_scattering(atmosphere, u_atmosphere.fog, u_atmosphere.bands[layer],
-                                u_transmittance, layer, h, mu_s, ATMOSPHERE_MS_ZENITH_DIRECTIONS,
+                                u_transmittance, u_multiple_scattering, ATMOSPHERE_MS_ITERATE,
+                                layer, h, mu_s, ATMOSPHERE_MS_ZENITH_DIRECTIONS,
                                 ATMOSPHERE_MS_AZIMUTH_DIRECTIONS, ATMOSPHERE_MS_SAMPLES,
                                 ATMOSPHERE_FOG_MEDIUM, multiple, sky_irradiance);
     psi[k] = irradiance ? sky_irradiance : multiple;

@@ -23,13 +23,24 @@
 // ground's reflection is not in f_ms (README: multiple scattering, measured
 // against the path tracer).
 //
+// The assumption fails most for the third order and beyond: against the path
+// tracer (earth, from the ground, sun 30 deg) the second order alone errs by
+// -6 % and the orders from the third on by -30 %. So the table can be
+// iterated: Psi_ms is the fixed point of Psi = L_2 + K[Psi], where K[Psi](x) =
+// p_u integral_sphere integral_ray T(x, y) sigma_s(y) Psi(y) dt dw (plus the
+// ground, lit by the sky's irradiance of the table's top row, seen through
+// T) carries the light one scattering further, exactly in space, isotropic
+// at each scattering. Hillaire's table is the start; each iteration (a pass
+// of the same cost, reading the previous table at every node) multiplies
+// what the start got wrong by K, whose norm is about f_ms (0.1 to 0.4).
+//
 // Mapping. u = 0.5 + 0.5 mu_s over [-1, 1] (the light field changes smoothly
 // with the sun, below the horizon too); v = sqrt(h / thickness), which spends
 // the rows where the densities, and so sigma_s Psi_ms, are largest. Texel
 // centres on the unit range's ends, as transmittance.glsl's.
 //
 // The quadrature (per texel): mu_count x phi_count directions, uniform in mu
-// and in the azimuth from the sun over [0, pi] (the radiance field is mirror
+// on each side of the horizon and in the azimuth from the sun over [0, pi] (the radiance field is mirror
 // symmetric about the plane of the zenith and the sun, so that half stands for
 // the whole sphere), each marched with `samples` midpoint nodes crowded toward
 // the ray's lowest point (as the transmittance table's quadrature), the
@@ -87,7 +98,16 @@ bool is_sky_irradiance_texel(IN(AtmosphereParameters) atmosphere, vec2 texel_cen
   return texel_centre.y > float(atmosphere.multiple_scattering_height);
 }
 
-// One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above),
+// One band's Psi_ms at altitude h (m) for the sun at zenith cosine mu_s, from
+// the table; uv from get_multiple_scattering_uv (per node, for every band), or
+// the ground's sky irradiance, uv from get_sky_irradiance_uv.
+vec4 get_multiple_scattering(IN(sampler2DArray) multiple_scattering_texture, int layer, vec2 uv) {
+  return texture(multiple_scattering_texture, vec3(uv, float(layer)));
+}
+
+// One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above):
+// Hillaire's, or with `iterate` L_2 + K[`previous`] (the table of the pass
+// before; not read without `iterate`),
 // and the irradiance of a horizontal surface there by the light of the sky
 // above it (W m^-2 nm^-1), from the same directions: the single-scattered
 // light with the media's own phase functions, plus the multiple scattering
@@ -97,17 +117,32 @@ bool is_sky_irradiance_texel(IN(AtmosphereParameters) atmosphere, vec2 texel_cen
 // a shadow ray sees it).
 void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogParameters) fog,
                                  IN(AtmosphereBand) band, IN(sampler2DArray) transmittance_texture,
-                                 int layer, float h, float mu_s, int mu_count, int phi_count,
-                                 int samples, bool with_fog, OUT(vec4) psi,
-                                 OUT(vec4) sky_irradiance) {
+                                 IN(sampler2DArray) previous, bool iterate, int layer, float h,
+                                 float mu_s, int mu_count, int phi_count, int samples,
+                                 bool with_fog, OUT(vec4) psi, OUT(vec4) sky_irradiance) {
   float r = atmosphere.bottom_radius + h;
   float sin_s = safe_sqrt(1.0f - mu_s * mu_s);
   vec4 second_order = vec4(0.0f);
   vec4 transfer = vec4(0.0f);
   vec4 single_irradiance = vec4(0.0f);  // sum of cos(theta) L_1 over the upper directions
-  vec4 multiple_irradiance = vec4(0.0f);  // sum of cos(theta) T sigma_s over them
-  for (int i = 0; i < mu_count; ++i) {
-    float mu = clamp_cosine(-1.0f + (float(i) + 0.5f) * 2.0f / float(mu_count));
+  // Sum of cos(theta) T sigma_s over them (iterate: T sigma_s Psi_previous).
+  vec4 multiple_irradiance = vec4(0.0f);
+  vec4 higher_orders = vec4(0.0f);  // iterate: sum of T sigma_s Psi_previous
+  // The zenith cosines: midpoints on each side of the horizon (mu_h), in
+  // proportion to each side's range, so that no node straddles the step from
+  // the sky's light to the ground's; weights w (the nodes' share of the
+  // sphere, summing to 1 with the azimuths), so that p_u integral = sum w.
+  float mu_h = -get_horizon_distance(atmosphere, r) / r;
+  int ground_count = clamp(int(floor(float(mu_count) * 0.5f * (mu_h + 1.0f) + 0.5f)), 1,
+                           max(mu_count - 1, 1));
+  int sky_count = max(mu_count - ground_count, 1);
+  for (int i = 0; i < ground_count + sky_count; ++i) {
+    bool below = i < ground_count;
+    float lo = below ? -1.0f : mu_h;
+    float range = below ? mu_h + 1.0f : 1.0f - mu_h;
+    float count = float(below ? ground_count : sky_count);
+    float mu = clamp_cosine(lo + (float(below ? i : i - ground_count) + 0.5f) * range / count);
+    float w = 0.5f * range / (count * float(phi_count));
     float sin_mu = safe_sqrt(1.0f - mu * mu);
     bool ground = ray_intersects_ground(atmosphere, r, mu);
     float length = distance_to_nearest_atmosphere_boundary(atmosphere, r, mu, ground);
@@ -126,6 +161,7 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
       vec4 tau = vec4(0.0f);
       vec4 sunlit_scattering = vec4(0.0f);
       vec4 scattering_sum = vec4(0.0f);
+      vec4 scattered_before = vec4(0.0f);  // iterate: integral of T sigma_s Psi_previous
       for (int k = 0; k < samples; ++k) {
         bool near = k < near_count;
         float s = near ? 1.0f - (float(k) + 0.5f) / float(near_count)
@@ -160,11 +196,24 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
                       band.fog_scattering * (rho_fog * phase_f);
         sunlit_scattering += view * phased * sun * dt;
         scattering_sum += view * scattering * dt;
+        if (iterate) {
+          scattered_before +=
+              view * scattering *
+              get_multiple_scattering(previous, layer,
+                                      get_multiple_scattering_uv(atmosphere, h_t, mu_s_t)) *
+              dt;
+        }
       }
       vec4 l = band.solar_irradiance * sunlit_scattering;
       if (ground) {
         float bottom = atmosphere.bottom_radius;
         float mu_s_ground = cosine_at_distance(r, mu_s, nu, length, bottom);
+        if (iterate) {
+          // The ground lit by the sky too (the previous table's irradiance row).
+          scattered_before += exp(-tau) * band.ground_albedo * (1.0f / kPi) *
+                              get_multiple_scattering(
+                                  previous, layer, get_sky_irradiance_uv(atmosphere, mu_s_ground));
+        }
         float visible = get_sun_visible_fraction(atmosphere, bottom, mu_s_ground);
         if (visible > 0.0f) {
           vec4 tau_sun = get_optical_depth_to_top_atmosphere_boundary(
@@ -179,29 +228,24 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
                exp(-tau_sun) * (visible * max(mu_s_ground, 0.0f));
         }
       }
-      second_order += l;
-      transfer += scattering_sum;
+      second_order += l * w;
+      transfer += scattering_sum * w;
+      higher_orders += scattered_before * w;
       if (mu > 0.0f) {
-        single_irradiance += l * mu;
-        multiple_irradiance += scattering_sum * mu;
+        single_irradiance += l * (mu * w);
+        multiple_irradiance += (iterate ? scattered_before : scattering_sum) * (mu * w);
       }
     }
   }
-  // p_u times the sphere's integral: each direction stands for 4 pi / (mu_count
-  // 2 phi_count) sr, twice (its mirror image), so p_u integral = sum / count.
-  float directions = float(mu_count * phi_count);
-  vec4 f_ms = transfer / directions;
-  psi = (second_order / directions) /
-        max(vec4(1.0f) - f_ms, vec4(1.0f / kMaxMultipleScatteringGain));
-  // Each direction (with its mirror image) stands for 4 pi / directions sr.
-  sky_irradiance = (single_irradiance + psi * multiple_irradiance) * (4.0f * kPi / directions);
-}
-
-// One band's Psi_ms at altitude h (m) for the sun at zenith cosine mu_s, from
-// the table; uv from get_multiple_scattering_uv (per node, for every band), or
-// the ground's sky irradiance, uv from get_sky_irradiance_uv.
-vec4 get_multiple_scattering(IN(sampler2DArray) multiple_scattering_texture, int layer, vec2 uv) {
-  return texture(multiple_scattering_texture, vec3(uv, float(layer)));
+  // The sums are p_u times the sphere's integrals (each node with its mirror
+  // image stands for 4 pi w sr); an irradiance is 4 pi times its sum.
+  if (iterate) {
+    psi = second_order + higher_orders;
+    sky_irradiance = (single_irradiance + multiple_irradiance) * (4.0f * kPi);
+    return;
+  }
+  psi = second_order / max(vec4(1.0f) - transfer, vec4(1.0f / kMaxMultipleScatteringGain));
+  sky_irradiance = (single_irradiance + psi * multiple_irradiance) * (4.0f * kPi);
 }
 
 #endif  // ATMOSPHERE_MULTIPLE_SCATTERING_GLSL

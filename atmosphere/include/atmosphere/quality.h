@@ -93,10 +93,14 @@ struct QualitySettings {
   // half comes free); march nodes along each direction, [2, 256]. Built on
   // the GPU when the atmosphere changes.
   int multiple_scattering_width = 32;
-  int multiple_scattering_height = 32;
-  int multiple_scattering_zenith_directions = 8;
+  int multiple_scattering_height = 16;
+  int multiple_scattering_zenith_directions = 16;
   int multiple_scattering_azimuth_directions = 4;
-  int multiple_scattering_samples = 20;
+  int multiple_scattering_samples = 12;
+  // Passes of the fixed-point iteration after Hillaire's table, [0, 8] (0:
+  // Hillaire 2020 alone; each pass costs as much as the first, and multiplies
+  // the error of the orders it carries by about 0.1-0.4: multiple_scattering.glsl).
+  int multiple_scattering_iterations = 1;
 };
 
 // Checks every knob; the message names the field, its value and the valid range.

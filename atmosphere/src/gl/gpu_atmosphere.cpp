@@ -136,6 +136,7 @@ Status GpuAtmosphere::update_multiple_scattering(const QualitySettings& quality,
   shape.zenith_directions = quality.multiple_scattering_zenith_directions;
   shape.azimuth_directions = quality.multiple_scattering_azimuth_directions;
   shape.samples = quality.multiple_scattering_samples;
+  shape.iterations = quality.multiple_scattering_iterations;
   shape.fog_medium = uniforms_.fog.mode == shader::kFogMedium;
   // The key: the block as the table reads it, then the shape.
   shader::AtmosphereUniforms read = uniforms_;
@@ -151,6 +152,7 @@ Status GpuAtmosphere::update_multiple_scattering(const QualitySettings& quality,
                         shape.zenith_directions,
                         shape.azimuth_directions,
                         shape.samples,
+                        shape.iterations,
                         shape.fog_medium ? 1 : 0};
   std::vector<unsigned char> key(sizeof read + sizeof fields);
   std::memcpy(key.data(), &read, sizeof read);

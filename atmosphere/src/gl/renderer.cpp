@@ -636,7 +636,8 @@ Status SkyRenderer::set_quality(const QualitySettings& quality) {
       q.multiple_scattering_height == quality.multiple_scattering_height &&
       q.multiple_scattering_zenith_directions == quality.multiple_scattering_zenith_directions &&
       q.multiple_scattering_azimuth_directions == quality.multiple_scattering_azimuth_directions &&
-      q.multiple_scattering_samples == quality.multiple_scattering_samples;
+      q.multiple_scattering_samples == quality.multiple_scattering_samples &&
+      q.multiple_scattering_iterations == quality.multiple_scattering_iterations;
   if (!same_multiple_scattering) {
     // The block carries the table's size, and the tables built from the old
     // one are out of date.

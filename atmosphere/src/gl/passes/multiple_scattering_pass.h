@@ -3,7 +3,9 @@
 // multiple_scattering_table.frag.glsl into a GL_TEXTURE_2D_ARRAY of RGBA32F
 // (one layer of Psi_ms per band, width texels of the sun's zenith cosine by
 // height texels of altitude, and a top row of the ground's sky irradiance),
-// reading the transmittance table. Every OpenGL
+// reading the transmittance table; then `iterations` passes of the fixed-point
+// iteration (multiple_scattering.glsl), each reading the table before it, into
+// the other of two textures. Every OpenGL
 // 3.3 context runs it (the table is small: no compute path).
 #pragma once
 
@@ -26,6 +28,7 @@ struct MultipleScatteringShape {
   int zenith_directions = 0;
   int azimuth_directions = 0;
   int samples = 0;
+  int iterations = 0;       // passes of the fixed-point iteration after Hillaire's
   bool fog_medium = false;  // the fog medium scatters too
   bool operator==(const MultipleScatteringShape& o) const {
     return bands == o.bands && width == o.width && height == o.height &&
@@ -52,7 +55,8 @@ class MultipleScatteringPass {
   // The table's texels (for tests: it waits for the GPU), layer by layer.
   std::vector<float> read() const;
 
-  GLuint texture() const { return texture_.get(); }
+  // The table the last pass wrote.
+  GLuint texture() const { return textures_[shape_.iterations % 2].get(); }
   const MultipleScatteringShape& shape() const { return shape_; }
 
  private:
@@ -60,8 +64,9 @@ class MultipleScatteringPass {
   const GlApi* gl_ = nullptr;
   PassBindings bindings_;
   MultipleScatteringShape shape_;
-  GlName texture_;
-  std::optional<LayeredTableDraws> draws_;
+  GlName textures_[2];
+  std::optional<LayeredTableDraws> first_;         // Hillaire's, into textures_[0]
+  std::optional<LayeredTableDraws> iterations_[2];  // an iteration into textures_[i]
 };
 
 }  // namespace atmosphere::gl
