@@ -136,64 +136,95 @@ TEST(GpuMultipleScattering, RebuiltOnlyWhenItsInputsChange) {
   EXPECT_TRUE(renderer.last_report().multiple_scattering_built) << "the ground's albedo";
 }
 
-// The sky with multiple scattering against the reference's single scattering
-// plus the path tracer's orders >= 2 (16 wavelengths, 1024 paths per
-// wavelength per pixel), for the earth preset from the ground and from 100 km.
-// The targets are mean <= 2 %, p99 <= 5 %; Hillaire's table misses
-// them at low sun and along the horizon (README: multiple scattering), so the
-// bounds here are regression guards at the measured worst (x 1.25) of these
-// views, and the targets are checked where they are met. The Monte Carlo
-// noise (p99 of the standard error relative to the total) is printed beside.
-TEST(GpuMultipleScattering, SkyAgainstTheReferencePlusThePathTracer) {
-  const AtmosphereParams params = earth_preset();
+// The reference for multiple scattering: the reference integrator's single
+// scattering plus the path tracer's orders 2 and up (16 wavelengths, 1024
+// paths per wavelength per pixel), and the noise of that sum: the p99 over the
+// pixels of the path tracer's standard error relative to the total luminance.
+struct MultipleScatteringReference {
+  Image image;
+  double share = 0.0;      // orders >= 2 over all, of the summed luminance
+  double p99_noise = 0.0;  // relative
+};
+
+MultipleScatteringReference reference_with_path_tracer(const AtmosphereParams& params,
+                                                       const SkyView& view) {
   ReferenceOptions reference_options;
   reference_options.wavelengths_nm = uniform_wavelengths(16);
-  const ReferenceIntegrator reference(params, reference_options);
   PathTracerOptions tracer_options;
   tracer_options.samples = 1024;
   tracer_options.min_order = 2;
   tracer_options.sun_disk = false;
-  const PathTracer tracer(params, tracer_options);
-  Result<SkyRenderer> r = SkyRenderer::create(shared_context().loader());
-  ASSERT_TRUE(r.ok()) << r.message();
+  MultipleScatteringReference out;
+  out.image = ReferenceIntegrator(params, reference_options).render(view);
+  const PathTracer::Rendered ms = PathTracer(params, tracer_options).render(view);
+  double total = 0.0, part = 0.0;
+  std::vector<double> noise;
+  for (std::size_t i = 0; i < out.image.pixels.size(); ++i) {
+    out.image.pixels[i] += glm::vec4(glm::vec3(ms.image.pixels[i]), 0.0f);
+    const double l = luminance_of_linear_srgb(glm::dvec3(out.image.pixels[i]));
+    total += l;
+    part += luminance_of_linear_srgb(glm::dvec3(ms.image.pixels[i]));
+    if (l > 0.0) {
+      noise.push_back(luminance_of_linear_srgb(glm::dvec3(ms.standard_error.pixels[i])) / l);
+    }
+  }
+  if (!noise.empty()) {
+    std::sort(noise.begin(), noise.end());
+    out.p99_noise = noise[static_cast<std::size_t>(0.99 * static_cast<double>(noise.size() - 1))];
+  }
+  out.share = total > 0.0 ? part / total : 0.0;
+  return out;
+}
+
+// The sky with multiple scattering (the default table) against that
+// reference, for the earth preset: from the ground (sun 30 and 2 deg), from
+// 10 km and looking down from 100 km. The targets, mean <= 2 % and
+// p99 <= 5 %, bound the mean as they are and the p99 plus twice the
+// reference's own p99 noise, which adds to the measured error. The iterated
+// table must beat Hillaire's alone (multiple_scattering_iterations 0) on
+// every view. atmosphere-compare --scattering-orders all prints the same for
+// the whole suite (README: multiple scattering).
+TEST(GpuMultipleScattering, SkyAgainstTheReferencePlusThePathTracer) {
+  const AtmosphereParams params = earth_preset();
+  Result<SkyRenderer> iterated = SkyRenderer::create(shared_context().loader());
+  Result<SkyRenderer> hillaire = SkyRenderer::create(shared_context().loader());
+  ASSERT_TRUE(iterated.ok() && hillaire.ok()) << iterated.message() << hillaire.message();
+  QualitySettings q;
+  q.multiple_scattering_iterations = 0;
+  ASSERT_TRUE(hillaire.value().set_quality(q).ok());
   struct Case {
+    CameraModel camera;
     double altitude_m;
     double sun_deg;
-    double mean_guard;
-    double p99_guard;
   };
-  std::printf("%9s %5s | %7s %7s %7s | %8s %9s\n", "alt_m", "sun", "mean%", "p99%", "p99dE",
-              "ms_share", "p99_noise");
+  std::printf("%-9s %7s %5s | %7s %7s %7s | %-15s | %8s %9s\n", "camera", "alt_m", "sun", "mean%",
+              "p99%", "p99dE", "Hillaire mean/p99", "ms_share", "p99_noise");
   for (const Case& c :
-       {Case{0.0, 30.0, 0.0, 0.0}, Case{0.0, 2.0, 0.0, 0.0}, Case{100000.0, 30.0, 0.0, 0.0}}) {
-    const SkyView view =
-        c.altitude_m > 60000.0
-            ? make_view(CameraModel::kEquirect, 16, 8, c.altitude_m, c.sun_deg, 30.0)
-            : make_view(CameraModel::kFisheye, 16, 16, c.altitude_m, c.sun_deg, 30.0);
-    Image expected = reference.render(view);
-    const PathTracer::Rendered ms = tracer.render(view);
-    double total = 0.0, part = 0.0;
-    std::vector<double> noise;
-    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
-      const double l_ms = luminance_of_linear_srgb(glm::dvec3(ms.image.pixels[i]));
-      expected.pixels[i] += glm::vec4(glm::vec3(ms.image.pixels[i]), 0.0f);
-      const double l = luminance_of_linear_srgb(glm::dvec3(expected.pixels[i]));
-      total += l;
-      part += l_ms;
-      if (l > 0.0) {
-        noise.push_back(luminance_of_linear_srgb(glm::dvec3(ms.standard_error.pixels[i])) / l);
-      }
-    }
-    ASSERT_FALSE(noise.empty());
-    std::sort(noise.begin(), noise.end());
-    Result<Image> actual = render_view(r.value(), view);
-    ASSERT_TRUE(actual.ok()) << actual.message();
-    const ImageDifference d = compare_images(*actual, expected);
-    std::printf(
-        "%9.0f %5.1f | %7.3f %7.3f %7.3f | %7.2f%% %8.3f%%\n", c.altitude_m, c.sun_deg,
-        100 * d.mean_relative_luminance_error, 100 * d.p99_relative_luminance_error,
-        d.p99_delta_e2000, 100 * part / total,
-        100 * noise[static_cast<std::size_t>(0.99 * static_cast<double>(noise.size() - 1))]);
+       {Case{CameraModel::kFisheye, 0.0, 30.0}, Case{CameraModel::kFisheye, 0.0, 2.0},
+        Case{CameraModel::kFisheye, 10000.0, 30.0}, Case{CameraModel::kEquirect, 100000.0, 30.0}}) {
+    const SkyView view = c.camera == CameraModel::kEquirect
+                             ? make_view(c.camera, 16, 8, c.altitude_m, c.sun_deg, 30.0)
+                             : make_view(c.camera, 16, 16, c.altitude_m, c.sun_deg, 30.0);
+    const MultipleScatteringReference expected = reference_with_path_tracer(params, view);
+    Result<Image> actual = render_view(iterated.value(), view);
+    Result<Image> alone = render_view(hillaire.value(), view);
+    ASSERT_TRUE(actual.ok() && alone.ok()) << actual.message() << alone.message();
+    const ImageDifference d = compare_images(*actual, expected.image);
+    const ImageDifference h = compare_images(*alone, expected.image);
+    char what[64];
+    std::snprintf(what, sizeof what, "%s %.0f m, sun %.0f deg",
+                  c.camera == CameraModel::kEquirect ? "equirect" : "fisheye", c.altitude_m,
+                  c.sun_deg);
+    std::printf("%-9s %7.0f %5.1f | %7.3f %7.3f %7.3f | %6.3f / %6.3f | %7.2f%% %8.3f%%\n",
+                c.camera == CameraModel::kEquirect ? "equirect" : "fisheye", c.altitude_m,
+                c.sun_deg, 100 * d.mean_relative_luminance_error,
+                100 * d.p99_relative_luminance_error, d.p99_delta_e2000,
+                100 * h.mean_relative_luminance_error, 100 * h.p99_relative_luminance_error,
+                100 * expected.share, 100 * expected.p99_noise);
+    EXPECT_GT(expected.share, 0.05) << what << ": multiple scattering adds over 5 %";
+    EXPECT_LE(d.mean_relative_luminance_error, 0.02) << what;
+    EXPECT_LE(d.p99_relative_luminance_error, 0.05 + 2.0 * expected.p99_noise) << what;
+    EXPECT_LT(d.mean_relative_luminance_error, h.mean_relative_luminance_error) << what;
   }
 }
 
