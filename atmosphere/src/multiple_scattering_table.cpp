@@ -53,7 +53,8 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
               iterate, k, h, mu_s, quality.multiple_scattering_zenith_directions,
               quality.multiple_scattering_azimuth_directions, quality.multiple_scattering_samples,
               with_fog, multiple, sky_irradiance);
-          const shader::vec4 psi = irradiance ? sky_irradiance : multiple;
+          const shader::vec4 psi =
+              shader::encode_multiple_scattering(irradiance ? sky_irradiance : multiple);
           float* texel = table.data.data() +
                          ((static_cast<std::size_t>(k) * static_cast<std::size_t>(table.height) +
                            static_cast<std::size_t>(j)) *

@@ -7,8 +7,9 @@
 // Layout as TransmittanceTable's: `layers` layers (one per band), each
 // `height` rows: quality.multiple_scattering_height rows of altitude from the
 // ground up, then the ground's sky irradiance (W m^-2 nm^-1); each row `width`
-// texels of the sun's zenith cosine from -1 to 1, 4 floats per texel (Psi_ms,
-// W m^-2 sr^-1 nm^-1, per wavelength of the band).
+// texels of the sun's zenith cosine from -1 to 1, 4 floats per texel (ln of
+// Psi_ms in W m^-2 sr^-1 nm^-1, per wavelength of the band: see
+// encode_multiple_scattering in multiple_scattering.glsl).
 #pragma once
 
 #include <vector>

@@ -27,6 +27,6 @@ void main() {
                                 layer, h, mu_s, ATMOSPHERE_MS_ZENITH_DIRECTIONS,
                                 ATMOSPHERE_MS_AZIMUTH_DIRECTIONS, ATMOSPHERE_MS_SAMPLES,
                                 ATMOSPHERE_FOG_MEDIUM, multiple, sky_irradiance);
-    psi[k] = irradiance ? sky_irradiance : multiple;
+    psi[k] = encode_multiple_scattering(irradiance ? sky_irradiance : multiple);
   }
 }

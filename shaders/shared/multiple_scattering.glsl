@@ -98,11 +98,24 @@ bool is_sky_irradiance_texel(IN(AtmosphereParameters) atmosphere, vec2 texel_cen
   return texel_centre.y > float(atmosphere.multiple_scattering_height);
 }
 
+// What a texel stores: ln Psi_ms (or ln E for the irradiance row), floored at
+// kMinMultipleScatteringLog. Below the horizon the light falls by orders of
+// magnitude within a texel of mu_s as the planet's shadow rises, and linear
+// interpolation of the values themselves overshot: against the path tracer,
+// the zenith at twilight (sun -4 deg, from the ground) erred by +55 % mean at
+// 32 texels of mu_s (+10 % at 128); the logarithm falls nearly linearly there.
+const float kMinMultipleScatteringLog = -80.0f;
+vec4 encode_multiple_scattering(vec4 value) {
+  return max(log(max(value, vec4(1e-35f))), vec4(kMinMultipleScatteringLog));
+}
+
 // One band's Psi_ms at altitude h (m) for the sun at zenith cosine mu_s, from
 // the table; uv from get_multiple_scattering_uv (per node, for every band), or
-// the ground's sky irradiance, uv from get_sky_irradiance_uv.
+// the ground's sky irradiance, uv from get_sky_irradiance_uv. A texel at the
+// floor is no light.
 vec4 get_multiple_scattering(IN(sampler2DArray) multiple_scattering_texture, int layer, vec2 uv) {
-  return texture(multiple_scattering_texture, vec3(uv, float(layer)));
+  vec4 l = texture(multiple_scattering_texture, vec3(uv, float(layer)));
+  return mix(exp(l), vec4(0.0f), lessThanEqual(l, vec4(kMinMultipleScatteringLog + 1.0f)));
 }
 
 // One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above):
