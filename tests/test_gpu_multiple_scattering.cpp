@@ -22,6 +22,7 @@
 #include "gl/core/gl_api.h"
 #include "gl/gpu_atmosphere.h"
 #include "multiple_scattering_table.h"
+#include "shader_functions.h"
 #include "support/gpu_support.h"
 
 namespace atmosphere {
@@ -54,7 +55,8 @@ AtmosphereParams with_height_fog() {
 // table's largest plus the fog's along the same ray; exp's relative error
 // is tau's absolute one). The bound is twice that (both sides), on the texel
 // or, for texels far below their layer's largest (the planet's shadow), on
-// a thousandth of that largest.
+// a thousandth of that largest. (The texels store ln Psi, whose float
+// rounding, eps |ln Psi| <= 80 eps relative, is far below that.)
 TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
   const gl::GlApi& gl = api();
   QualitySettings q;
@@ -68,7 +70,12 @@ TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
     ASSERT_TRUE(atmosphere.update(params, ColourSettings::spectral(8), q, true, report).ok());
     ASSERT_TRUE(atmosphere.update_multiple_scattering(q, report).ok());
     EXPECT_TRUE(report.multiple_scattering_built);
-    const std::vector<float> gpu = atmosphere.multiple_scattering()->read();
+    // The texels hold ln Psi (multiple_scattering.glsl): compared as values.
+    const auto decode = [](float l) {
+      return l <= shader::kMinMultipleScatteringLog + 1.0f ? 0.0 : std::exp(static_cast<double>(l));
+    };
+    std::vector<double> gpu;
+    for (float l : atmosphere.multiple_scattering()->read()) gpu.push_back(decode(l));
     const TransmittanceTable t = atmosphere.table()->read();
     shader::sampler2DArray transmittance;
     transmittance.data = t.data.data();
@@ -76,7 +83,13 @@ TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
     transmittance.height = t.height;
     transmittance.layers = t.layers;
     shader::AtmosphereUniforms u = atmosphere.uniforms();
-    const MultipleScatteringTable cpu = build_multiple_scattering_table(u, transmittance, q);
+    const MultipleScatteringTable table = build_multiple_scattering_table(u, transmittance, q);
+    struct {
+      std::vector<double> data;
+      int layers;
+      double build_seconds;
+    } cpu{{}, table.layers, table.build_seconds};
+    for (float l : table.data) cpu.data.push_back(decode(l));
     ASSERT_EQ(gpu.size(), cpu.data.size());
     double tau_max = 0.0;
     for (float tau : t.data) tau_max = std::max(tau_max, static_cast<double>(tau));

@@ -28,7 +28,8 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
   MultipleScatteringTable table;
   table.width = quality.multiple_scattering_width;
   table.height = quality.multiple_scattering_height + 1;  // and the irradiance row
-  table.layers = uniforms.atmosphere.band_count;
+  const int bands = uniforms.atmosphere.band_count;
+  table.layers = 2 * bands;  // ln Psi, then the anisotropy, per band
   table.data.assign(static_cast<std::size_t>(table.width) * static_cast<std::size_t>(table.height) *
                         static_cast<std::size_t>(table.layers) * 4,
                     0.0f);
@@ -45,23 +46,29 @@ MultipleScatteringTable build_multiple_scattering_table(shader::AtmosphereUnifor
         const shader::vec2 centre(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f);
         shader::get_multiple_scattering_texel_h_mu_s(uniforms.atmosphere, centre, h, mu_s);
         const bool irradiance = shader::is_sky_irradiance_texel(uniforms.atmosphere, centre);
-        for (int k = 0; k < table.layers; ++k) {
+        for (int k = 0; k < bands; ++k) {
           shader::vec4 multiple;
+          shader::vec4 anisotropy;
           shader::vec4 sky_irradiance;
           shader::compute_multiple_scattering(
               uniforms.atmosphere, uniforms.fog, uniforms.bands[k], transmittance, previous_sampler,
               iterate, k, h, mu_s, quality.multiple_scattering_zenith_directions,
               quality.multiple_scattering_azimuth_directions, quality.multiple_scattering_samples,
-              with_fog, multiple, sky_irradiance);
+              with_fog, multiple, anisotropy, sky_irradiance);
           const shader::vec4 psi =
               shader::encode_multiple_scattering(irradiance ? sky_irradiance : multiple);
-          float* texel = table.data.data() +
-                         ((static_cast<std::size_t>(k) * static_cast<std::size_t>(table.height) +
-                           static_cast<std::size_t>(j)) *
-                              static_cast<std::size_t>(table.width) +
-                          static_cast<std::size_t>(i)) *
-                             4;
-          for (int c = 0; c < 4; ++c) texel[c] = psi[c];
+          const auto texel = [&](int layer) {
+            return table.data.data() +
+                   ((static_cast<std::size_t>(layer) * static_cast<std::size_t>(table.height) +
+                     static_cast<std::size_t>(j)) *
+                        static_cast<std::size_t>(table.width) +
+                    static_cast<std::size_t>(i)) *
+                       4;
+          };
+          for (int c = 0; c < 4; ++c) {
+            texel(k)[c] = psi[c];
+            texel(bands + k)[c] = anisotropy[c];
+          }
         }
       }
     }

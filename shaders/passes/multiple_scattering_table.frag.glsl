@@ -10,7 +10,8 @@
 #include "multiple_scattering.glsl"
 #include "uniforms.glsl"
 
-layout(location = 0) out vec4 psi[ATMOSPHERE_TABLE_OUTPUTS];
+// Outputs [0, n): ln Psi_ms of the draw's bands; [n, 2 n): its anisotropy.
+layout(location = 0) out vec4 psi[2 * ATMOSPHERE_TABLE_OUTPUTS];
 
 void main() {
   AtmosphereParameters atmosphere = u_atmosphere.atmosphere;
@@ -21,12 +22,14 @@ void main() {
   for (int k = 0; k < ATMOSPHERE_TABLE_OUTPUTS; ++k) {
     int layer = ATMOSPHERE_TABLE_FIRST_BAND + k;
     vec4 multiple;
+    vec4 anisotropy;
     vec4 sky_irradiance;
     compute_multiple_scattering(atmosphere, u_atmosphere.fog, u_atmosphere.bands[layer],
                                 u_transmittance, u_multiple_scattering, ATMOSPHERE_MS_ITERATE,
                                 layer, h, mu_s, ATMOSPHERE_MS_ZENITH_DIRECTIONS,
                                 ATMOSPHERE_MS_AZIMUTH_DIRECTIONS, ATMOSPHERE_MS_SAMPLES,
-                                ATMOSPHERE_FOG_MEDIUM, multiple, sky_irradiance);
+                                ATMOSPHERE_FOG_MEDIUM, multiple, anisotropy, sky_irradiance);
     psi[k] = encode_multiple_scattering(irradiance ? sky_irradiance : multiple);
+    psi[ATMOSPHERE_TABLE_OUTPUTS + k] = anisotropy;
   }
 }

@@ -387,7 +387,9 @@ float get_view_march_fog_column(IN(FogParameters) fog, float fog_start, float fo
 // lengths of the intervals left and right of the node; the fog's view columns
 // at nodes i - 1, i, i + 1 (with_fog: the fog medium is on); `ms`, the band's
 // Psi_ms at the node (zero without multiple scattering), which the shadow does
-// not switch off and which the fog scatters as it scatters its ambient light.
+// not switch off and which the fog scatters as it scatters its ambient light,
+// and `ms_rayleigh`, its Rayleigh scattering's anisotropy factor R(mu_v)
+// (multiple_scattering.glsl).
 // The view transmittance exp(-beta . C) comes from the columns accumulated along
 // the march (no lookups; Hillaire 2020 does likewise), the sunlight's from the
 // table (or the shadow march) times the fog's along the sun ray; without fog
@@ -397,7 +399,7 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) tr
                                   vec2 sun_sides, vec3 sun_column, float fog_sun_column,
                                   vec3 phases, float h_left, float h_right, bool with_fog,
                                   vec3 fog_columns, bool multiple_scattering, vec4 ms,
-                                  OUT(vec4) weighted, OUT(vec4) integrand,
+                                  vec4 ms_rayleigh, OUT(vec4) weighted, OUT(vec4) integrand,
                                   OUT(vec4) ms_integrand) {
   vec4 scattering = band.rayleigh_scattering * (rho.x * phases.x) +
                     band.mie_scattering * (rho.y * phases.y);
@@ -420,7 +422,7 @@ void get_view_march_band_radiance(IN(AtmosphereBand) band, IN(sampler2DArray) tr
   vec4 f = view * sun * scattering;
   if (multiple_scattering) {
     ms_integrand =
-        view * (band.rayleigh_scattering * rho.x + band.mie_scattering * rho.y) * ms;
+        view * (band.rayleigh_scattering * (rho.x * ms_rayleigh) + band.mie_scattering * rho.y) * ms;
   }
   if (!with_fog) {
     integrand = f;
@@ -551,22 +553,32 @@ vec3 march_view_ray(ATMOSPHERE_UNIFORMS_PARAMS IN(sampler2DArray) transmittance_
     float h_left = t - t_prev;
     float h_right = t_next - t;
     vec2 ms_uv = vec2(0.0f);
-    if (multiple_scattering) ms_uv = get_multiple_scattering_uv(atmosphere, h_t, mu_s_t);
+    float mu_v_t = 0.0f;  // the view ray's zenith cosine at the node
+    if (multiple_scattering) {
+      ms_uv = get_multiple_scattering_uv(atmosphere, h_t, mu_s_t);
+      mu_v_t = cosine_at_distance(ray.r, ray.mu, 1.0f, t, r_t);
+    }
     vec4 weighted = vec4(0.0f);
     vec4 integrand = vec4(0.0f);
     vec4 ms_integrand = vec4(0.0f);
     if (sunlit || with_fog || multiple_scattering) {
       for (int k = 0; k < ATMOSPHERE_BAND_COUNT; ++k) {
         vec4 ms = vec4(0.0f);
-        if (multiple_scattering) ms = get_multiple_scattering(multiple_scattering_texture, k, ms_uv);
+        vec4 ms_rayleigh = vec4(1.0f);
+        if (multiple_scattering) {
+          ms = get_multiple_scattering(multiple_scattering_texture, k, ms_uv);
+          ms_rayleigh = get_rayleigh_anisotropy(
+              get_multiple_scattering_anisotropy(atmosphere, multiple_scattering_texture, k, ms_uv),
+              mu_v_t);
+        }
         vec4 band_weighted;
         vec4 band_integrand;
         vec4 band_ms_integrand;
         get_view_march_band_radiance(u_atmosphere.bands[k], transmittance_texture, k, shadow_march,
                                      rho, column, sun_uv, sun_sides, sun_column, fog_sun_column,
                                      phases, h_left, h_right, with_fog, fog_columns,
-                                     multiple_scattering, ms, band_weighted, band_integrand,
-                                     band_ms_integrand);
+                                     multiple_scattering, ms, ms_rayleigh, band_weighted,
+                                     band_integrand, band_ms_integrand);
         weighted += vec4(get_band_radiance_rgb(u_atmosphere.colours[k], band_weighted), 0.0f);
         integrand += vec4(get_band_radiance_rgb(u_atmosphere.colours[k], band_integrand), 0.0f);
         if (multiple_scattering) {

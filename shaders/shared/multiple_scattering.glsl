@@ -118,9 +118,34 @@ vec4 get_multiple_scattering(IN(sampler2DArray) multiple_scattering_texture, int
   return mix(exp(l), vec4(0.0f), lessThanEqual(l, vec4(kMinMultipleScatteringLog + 1.0f)));
 }
 
+// The anisotropy of the light that has scattered before, for the Rayleigh
+// phase function. A texel also stores k = m2 / m0, the second moment over the
+// zenith cosine of the radiance L arriving at x, m2 = integral L mu^2 dw,
+// over its integral m0 (1/3 for isotropic light, less where the light
+// crowds toward the horizon, as it does low down). For light symmetric about
+// the zenith, integral p_R(v . w) L dw = p_u m0 R(mu_v) exactly, with mu_v the
+// zenith cosine of the direction v it is scattered into, and
+//   R(mu_v) = 3/4 ((3 - k) / 2 + mu_v^2 (3 k - 1) / 2)
+// (1 for k = 1/3). The sky scattered by air molecules from the ground at low
+// sun (fisheye, sun 2 deg) erred by +2 % at the zenith and -4 % at the horizon
+// with isotropic scattering (R = 1): Rayleigh scattering sends the horizon's
+// light along the horizon. Mie and the fog stay isotropic (their forward peaks
+// would need the light's azimuth too).
+vec4 get_rayleigh_anisotropy(vec4 k, float mu_v) {
+  return 0.75f * (0.5f * (vec4(3.0f) - k) + (mu_v * mu_v * 0.5f) * (3.0f * k - vec4(1.0f)));
+}
+
+// One band's k (see above) from the table at uv (get_multiple_scattering_uv).
+vec4 get_multiple_scattering_anisotropy(IN(AtmosphereParameters) atmosphere,
+                                        IN(sampler2DArray) multiple_scattering_texture, int layer,
+                                        vec2 uv) {
+  return texture(multiple_scattering_texture, vec3(uv, float(atmosphere.band_count + layer)));
+}
+
 // One band's Psi_ms at altitude h (m), sun zenith cosine mu_s (see above):
 // Hillaire's, or with `iterate` L_2 + K[`previous`] (the table of the pass
-// before; not read without `iterate`),
+// before; not read without `iterate`), with the anisotropy k of the light it
+// scatters (see get_rayleigh_anisotropy),
 // and the irradiance of a horizontal surface there by the light of the sky
 // above it (W m^-2 nm^-1), from the same directions: the single-scattered
 // light with the media's own phase functions, plus the multiple scattering
@@ -132,7 +157,8 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
                                  IN(AtmosphereBand) band, IN(sampler2DArray) transmittance_texture,
                                  IN(sampler2DArray) previous, bool iterate, int layer, float h,
                                  float mu_s, int mu_count, int phi_count, int samples,
-                                 bool with_fog, OUT(vec4) psi, OUT(vec4) sky_irradiance) {
+                                 bool with_fog, OUT(vec4) psi, OUT(vec4) anisotropy,
+                                 OUT(vec4) sky_irradiance) {
   float r = atmosphere.bottom_radius + h;
   float sin_s = safe_sqrt(1.0f - mu_s * mu_s);
   vec4 second_order = vec4(0.0f);
@@ -141,6 +167,7 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
   // Sum of cos(theta) T sigma_s over them (iterate: T sigma_s Psi_previous).
   vec4 multiple_irradiance = vec4(0.0f);
   vec4 higher_orders = vec4(0.0f);  // iterate: sum of T sigma_s Psi_previous
+  vec4 second_moment = vec4(0.0f);  // sum of mu^2 times the light arriving
   // The zenith cosines: midpoints on each side of the horizon (mu_h), in
   // proportion to each side's range, so that no node straddles the step from
   // the sky's light to the ground's; weights w (the nodes' share of the
@@ -210,11 +237,13 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
         sunlit_scattering += view * phased * sun * dt;
         scattering_sum += view * scattering * dt;
         if (iterate) {
-          scattered_before +=
-              view * scattering *
-              get_multiple_scattering(previous, layer,
-                                      get_multiple_scattering_uv(atmosphere, h_t, mu_s_t)) *
-              dt;
+          vec2 uv = get_multiple_scattering_uv(atmosphere, h_t, mu_s_t);
+          vec4 rayleigh =
+              get_rayleigh_anisotropy(get_multiple_scattering_anisotropy(atmosphere, previous, layer, uv),
+                                      cosine_at_distance(r, mu, 1.0f, t, r_t));
+          scattered_before += view *
+                              (scattering + band.rayleigh_scattering * (rho.x * (rayleigh - 1.0f))) *
+                              get_multiple_scattering(previous, layer, uv) * dt;
         }
       }
       vec4 l = band.solar_irradiance * sunlit_scattering;
@@ -244,6 +273,7 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
       second_order += l * w;
       transfer += scattering_sum * w;
       higher_orders += scattered_before * w;
+      second_moment += (l + scattered_before) * (w * mu * mu);
       if (mu > 0.0f) {
         single_irradiance += l * (mu * w);
         multiple_irradiance += (iterate ? scattered_before : scattering_sum) * (mu * w);
@@ -252,8 +282,13 @@ void compute_multiple_scattering(IN(AtmosphereParameters) atmosphere, IN(FogPara
   }
   // The sums are p_u times the sphere's integrals (each node with its mirror
   // image stands for 4 pi w sr); an irradiance is 4 pi times its sum.
+  // k = m2 / m0 (1/3 where no light arrives); Hillaire's start takes the
+  // shape of the single-scattered light for all orders.
+  vec4 arriving = second_order + higher_orders;
+  anisotropy = mix(second_moment / max(arriving, vec4(1e-35f)), vec4(1.0f / 3.0f),
+                   lessThanEqual(arriving, vec4(0.0f)));
   if (iterate) {
-    psi = second_order + higher_orders;
+    psi = arriving;
     sky_irradiance = (single_irradiance + multiple_irradiance) * (4.0f * kPi);
     return;
   }

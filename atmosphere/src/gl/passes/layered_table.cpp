@@ -31,7 +31,8 @@ Result<GlName> make_table_texture(const GlApi& gl, int unit, const TableSize& si
 Result<LayeredTableDraws> LayeredTableDraws::create(
     const GlApi& gl, const PassBindings& bindings, GLuint texture, const TableSize& size,
     const std::string& fragment_name, const std::vector<std::string>& defines,
-    const std::vector<std::pair<std::string, int>>& samplers, const std::string& what) {
+    const std::vector<std::pair<std::string, int>>& samplers, const std::string& what,
+    int groups) {
   LayeredTableDraws draws;
   draws.gl_ = &gl;
   draws.bindings_ = bindings;
@@ -40,14 +41,16 @@ Result<LayeredTableDraws> LayeredTableDraws::create(
   GLint max_attachments = 1;
   gl.GetIntegerv(GL_MAX_DRAW_BUFFERS, &max_draw_buffers);
   gl.GetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &max_attachments);
-  const int per_draw = std::clamp(std::min(max_draw_buffers, max_attachments), 1, 8);
+  const int bands = size.layers / groups;
+  const int per_draw =
+      std::max(std::clamp(std::min(max_draw_buffers, max_attachments), 1, 8) / groups, 1);
   GlStateDeclaration declared;
   declared.framebuffers = true;
   GlStateScope scope(gl, declared);
-  for (int first = 0; first < size.layers; first += per_draw) {
+  for (int first = 0; first < bands; first += per_draw) {
     Draw draw;
     draw.first = first;
-    draw.count = std::min(per_draw, size.layers - first);
+    draw.count = std::min(per_draw, bands - first);
     std::vector<std::string> draw_defines = defines;
     draw_defines.push_back("ATMOSPHERE_TABLE_FIRST_BAND " + std::to_string(draw.first));
     draw_defines.push_back("ATMOSPHERE_TABLE_OUTPUTS " + std::to_string(draw.count));
@@ -58,10 +61,13 @@ Result<LayeredTableDraws> LayeredTableDraws::create(
     draw.framebuffer = make_framebuffer(gl);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, draw.framebuffer.get());
     std::vector<GLenum> buffers;
-    for (int k = 0; k < draw.count; ++k) {
-      const auto attachment = static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + k);
-      gl.FramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, attachment, texture, 0, draw.first + k);
-      buffers.push_back(attachment);
+    for (int g = 0; g < groups; ++g) {
+      for (int k = 0; k < draw.count; ++k) {
+        const auto attachment = static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + buffers.size());
+        gl.FramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, attachment, texture, 0,
+                                   g * bands + draw.first + k);
+        buffers.push_back(attachment);
+      }
     }
     gl.DrawBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
     const GLenum status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);

@@ -33,14 +33,16 @@ class LayeredTableDraws {
  public:
   // The programs of `fragment_name` (table.vert.glsl's triangle) with
   // `defines` plus ATMOSPHERE_TABLE_FIRST_BAND and ATMOSPHERE_TABLE_OUTPUTS
-  // (the draw's first layer and its count), and their framebuffers on
-  // `texture`'s layers.
+  // (the draw's first band and its count), and their framebuffers on
+  // `texture`'s layers. With `groups` > 1, each band has a layer in each of
+  // `groups` groups of size.layers / groups layers: a draw's output
+  // g * count + k is layer g * (size.layers / groups) + first + k.
   static Result<LayeredTableDraws> create(const GlApi& gl, const PassBindings& bindings,
                                           GLuint texture, const TableSize& size,
                                           const std::string& fragment_name,
                                           const std::vector<std::string>& defines,
                                           const std::vector<std::pair<std::string, int>>& samplers,
-                                          const std::string& what);
+                                          const std::string& what, int groups = 1);
 
   // Every draw, over the whole table; `bind` binds what the programs read (the
   // caller declares it in `declared`, which this adds its own state to). The

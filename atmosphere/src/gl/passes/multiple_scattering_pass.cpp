@@ -21,8 +21,9 @@ Result<MultipleScatteringPass> MultipleScatteringPass::create(
   pass.gl_ = &gl;
   pass.bindings_ = bindings;
   pass.shape_ = shape;
-  // The altitude rows and the ground's sky irradiance (multiple_scattering.glsl).
-  const TableSize size{shape.width, shape.height + 1, shape.bands};
+  // The altitude rows and the ground's sky irradiance, Psi and its anisotropy
+  // for each band (multiple_scattering.glsl).
+  const TableSize size{shape.width, shape.height + 1, 2 * shape.bands};
   const std::vector<std::pair<std::string, int>> samplers = {
       {"u_transmittance", bindings.texture_unit},
       {"u_multiple_scattering", bindings.multiple_scattering_unit()}};
@@ -43,7 +44,7 @@ Result<MultipleScatteringPass> MultipleScatteringPass::create(
     for (int t = 0; t < (iterate != 0 ? 2 : 1); ++t) {
       Result<LayeredTableDraws> draws =
           LayeredTableDraws::create(gl, bindings, pass.textures_[t].get(), size,
-                                    "multiple_scattering_table.frag.glsl", defines, samplers, what);
+                                    "multiple_scattering_table.frag.glsl", defines, samplers, what, 2);
       if (!draws) return Error{draws.message()};
       (iterate != 0 ? pass.iterations_[t] : pass.first_).emplace(std::move(draws).value());
     }
@@ -76,7 +77,7 @@ void MultipleScatteringPass::build(GLuint atmosphere_buffer, GLuint transmittanc
 
 std::vector<float> MultipleScatteringPass::read() const {
   return read_table_texture(*gl_, bindings_.multiple_scattering_unit(), texture(),
-                            {shape_.width, shape_.height + 1, shape_.bands});
+                            {shape_.width, shape_.height + 1, 2 * shape_.bands});
 }
 
 }  // namespace atmosphere::gl

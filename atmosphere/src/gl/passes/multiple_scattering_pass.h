@@ -1,7 +1,8 @@
 // The multiple-scattering table (shaders/shared/multiple_scattering.glsl)
 // built on the GPU when the atmosphere changes: full-screen triangles of
 // multiple_scattering_table.frag.glsl into a GL_TEXTURE_2D_ARRAY of RGBA32F
-// (one layer of Psi_ms per band, width texels of the sun's zenith cosine by
+// (a layer of ln Psi_ms per band, then a layer of its anisotropy per band;
+// width texels of the sun's zenith cosine by
 // height texels of altitude, and a top row of the ground's sky irradiance),
 // reading the transmittance table; then `iterations` passes of the fixed-point
 // iteration (multiple_scattering.glsl), each reading the table before it, into
