@@ -70,12 +70,11 @@ TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
     ASSERT_TRUE(atmosphere.update(params, ColourSettings::spectral(8), q, true, report).ok());
     ASSERT_TRUE(atmosphere.update_multiple_scattering(q, report).ok());
     EXPECT_TRUE(report.multiple_scattering_built);
-    // The texels hold ln Psi (multiple_scattering.glsl): compared as values.
-    const auto decode = [](float l) {
-      return l <= shader::kMinMultipleScatteringLog + 1.0f ? 0.0 : std::exp(static_cast<double>(l));
-    };
-    std::vector<double> gpu;
-    for (float l : atmosphere.multiple_scattering()->read()) gpu.push_back(decode(l));
+    // The first half of the layers holds ln Psi (multiple_scattering.glsl),
+    // compared as values; the second half the anisotropy k, compared where
+    // its texel's Psi is above the floor below (elsewhere k is the ratio of
+    // two sums that round to nothing).
+    const std::vector<float> gpu_texels = atmosphere.multiple_scattering()->read();
     const TransmittanceTable t = atmosphere.table()->read();
     shader::sampler2DArray transmittance;
     transmittance.data = t.data.data();
@@ -83,14 +82,8 @@ TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
     transmittance.height = t.height;
     transmittance.layers = t.layers;
     shader::AtmosphereUniforms u = atmosphere.uniforms();
-    const MultipleScatteringTable table = build_multiple_scattering_table(u, transmittance, q);
-    struct {
-      std::vector<double> data;
-      int layers;
-      double build_seconds;
-    } cpu{{}, table.layers, table.build_seconds};
-    for (float l : table.data) cpu.data.push_back(decode(l));
-    ASSERT_EQ(gpu.size(), cpu.data.size());
+    const MultipleScatteringTable cpu = build_multiple_scattering_table(u, transmittance, q);
+    ASSERT_EQ(gpu_texels.size(), cpu.data.size());
     double tau_max = 0.0;
     for (float tau : t.data) tau_max = std::max(tau_max, static_cast<double>(tau));
     if (params.fog) {
@@ -99,20 +92,30 @@ TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
       tau_max += c.fog_m * fog_max_extinction_per_m(*params.fog);
     }
     const double bound = 2.0 * n * kEps * (1.0 + tau_max);
+    const auto decode = [](float l) {
+      return l <= shader::kMinMultipleScatteringLog + 1.0f ? 0.0 : std::exp(static_cast<double>(l));
+    };
+    const int bands = cpu.layers / 2;
     const std::size_t per_layer = cpu.data.size() / static_cast<std::size_t>(cpu.layers);
     double worst = 0.0;
     long failures = 0;
-    for (int layer = 0; layer < cpu.layers; ++layer) {
-      const auto first = cpu.data.begin() + static_cast<long>(layer * per_layer);
-      const double largest =
-          *std::max_element(first, first + static_cast<long>(per_layer),
-                            [](float a, float b) { return std::abs(a) < std::abs(b); });
-      for (std::size_t i = layer * per_layer; i < (layer + 1) * per_layer; ++i) {
-        const double c = cpu.data[i];
-        const double g = gpu[i];
-        ASSERT_TRUE(std::isfinite(g) && g >= 0.0) << name << " texel float " << i << ": " << g;
-        const double scale = std::max(std::abs(c), 1e-3 * std::abs(largest));
-        const double relative = scale > 0.0 ? std::abs(g - c) / scale : 0.0;
+    for (int layer = 0; layer < bands; ++layer) {
+      const std::size_t first = static_cast<std::size_t>(layer) * per_layer;
+      double largest = 0.0;
+      for (std::size_t i = first; i < first + per_layer; ++i) {
+        largest = std::max(largest, decode(cpu.data[i]));
+      }
+      const double floor = 1e-3 * largest;
+      for (std::size_t i = first; i < first + per_layer; ++i) {
+        const double c = decode(cpu.data[i]);
+        const double g = decode(gpu_texels[i]);
+        ASSERT_TRUE(std::isfinite(g)) << name << " texel float " << i << ": " << g;
+        double relative = std::abs(g - c) / std::max(c, floor);
+        if (c > floor) {
+          const std::size_t a = i + static_cast<std::size_t>(bands) * per_layer;  // its k
+          const double k = cpu.data[a];
+          relative = std::max(relative, std::abs(gpu_texels[a] - k) / std::max(std::abs(k), 1e-30));
+        }
         worst = std::max(worst, relative);
         if (relative > bound) ++failures;
       }
