@@ -31,8 +31,7 @@ Result<GlName> make_table_texture(const GlApi& gl, int unit, const TableSize& si
 Result<LayeredTableDraws> LayeredTableDraws::create(
     const GlApi& gl, const PassBindings& bindings, GLuint texture, const TableSize& size,
     const std::string& fragment_name, const std::vector<std::string>& defines,
-    const std::vector<std::pair<std::string, int>>& samplers, const std::string& what,
-    int groups) {
+    const std::vector<std::pair<std::string, int>>& samplers, const std::string& what, int groups) {
   LayeredTableDraws draws;
   draws.gl_ = &gl;
   draws.bindings_ = bindings;

@@ -42,9 +42,9 @@ Result<MultipleScatteringPass> MultipleScatteringPass::create(
         "ATMOSPHERE_MS_AZIMUTH_DIRECTIONS " + std::to_string(shape.azimuth_directions),
         "ATMOSPHERE_MS_SAMPLES " + std::to_string(shape.samples)};
     for (int t = 0; t < (iterate != 0 ? 2 : 1); ++t) {
-      Result<LayeredTableDraws> draws =
-          LayeredTableDraws::create(gl, bindings, pass.textures_[t].get(), size,
-                                    "multiple_scattering_table.frag.glsl", defines, samplers, what, 2);
+      Result<LayeredTableDraws> draws = LayeredTableDraws::create(
+          gl, bindings, pass.textures_[t].get(), size, "multiple_scattering_table.frag.glsl",
+          defines, samplers, what, 2);
       if (!draws) return Error{draws.message()};
       (iterate != 0 ? pass.iterations_[t] : pass.first_).emplace(std::move(draws).value());
     }

@@ -66,7 +66,7 @@ class MultipleScatteringPass {
   PassBindings bindings_;
   MultipleScatteringShape shape_;
   GlName textures_[2];
-  std::optional<LayeredTableDraws> first_;         // Hillaire's, into textures_[0]
+  std::optional<LayeredTableDraws> first_;          // Hillaire's, into textures_[0]
   std::optional<LayeredTableDraws> iterations_[2];  // an iteration into textures_[i]
 };
 
