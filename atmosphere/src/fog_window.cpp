@@ -75,4 +75,28 @@ FogWindow fog_window(const AtmosphereParams& params, const glm::dvec3& position,
   return {begin, t};
 }
 
+ViewPieces view_pieces(double start_m, double end_m, const FogWindow& window,
+                       const std::optional<Interval>& shadow) {
+  ViewPieces out;
+  const auto add = [&](double from, double to, bool fog) {
+    if (shadow) {
+      for (const double cut : {shadow->near_m, shadow->far_m}) {
+        if (cut > from && cut < to) {
+          out.pieces[out.count++] = {from, cut, fog};
+          from = cut;
+        }
+      }
+    }
+    if (to > from) out.pieces[out.count++] = {from, to, fog};
+  };
+  if (window.end_m > window.begin_m) {
+    add(start_m, std::min(window.begin_m, end_m), false);
+    add(window.begin_m, std::min(window.end_m, end_m), true);
+    add(window.end_m, end_m, false);
+  } else {
+    add(start_m, end_m, false);
+  }
+  return out;
+}
+
 }  // namespace atmosphere::detail

@@ -14,6 +14,7 @@
 #include "atmosphere/geometry.h"
 #include "atmosphere/phase.h"
 #include "atmosphere/units.h"
+#include "parallel_rows.h"
 #include "path_tracer_paths.h"
 
 namespace atmosphere {
@@ -239,13 +240,10 @@ PathTracer::Rendered PathTracer::render(const SkyView& view,
       detail::make_context(params_, options_, sampled_, ambient_radiance_, sun);
   const int width = view.camera.width;
   const int height = view.camera.height;
-  std::atomic<int> next_row{0};
-  std::atomic<int> rows_done{0};
-  // Rows are handed out one at a time; a pixel is trace() of its ray with its
-  // index as the ray index, run on one thread, so the image is the same whatever
-  // the thread count.
-  auto work = [&] {
-    for (int y = next_row++; y < height; y = next_row++) {
+  // A pixel is trace() of its ray with its index as the ray index, run on one
+  // thread (parallel_rows), so the image is the same whatever the thread count.
+  const auto rows = [&](const std::function<int()>& next) {
+    for (int y = next(); y < height; y = next()) {
       for (int x = 0; x < width; ++x) {
         const auto dir = view_direction(view.camera, x + 0.5, y + 0.5);
         if (!dir) {
@@ -267,20 +265,10 @@ PathTracer::Rendered PathTracer::render(const SkyView& view,
         out.image.at(x, y) = glm::vec4(glm::vec3(rgb), 1.0f);
         out.standard_error.at(x, y) = glm::vec4(glm::vec3(glm::sqrt(variance)), 1.0f);
       }
-      ++rows_done;
     }
   };
-  const int threads = thread_count(options_.threads, static_cast<size_t>(height));
-  std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(work);
-  if (progress) {
-    while (rows_done.load() < height) {
-      progress(static_cast<double>(rows_done.load()) / height);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    progress(1.0);
-  }
-  for (auto& t : pool) t.join();
+  detail::parallel_rows(height, thread_count(options_.threads, static_cast<size_t>(height)), rows,
+                        progress);
   return out;
 }
 

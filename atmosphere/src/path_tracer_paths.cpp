@@ -40,19 +40,6 @@ PathContext make_context(const AtmosphereParams& params, const PathTracerOptions
   return context;
 }
 
-namespace {
-
-// A part of the primary segment on which the integrand is smooth, as the
-// reference splits its view ray: inside or outside the fog window, inside or
-// outside the planet's shadow.
-struct Piece {
-  double start_m;
-  double end_m;
-  bool fog;
-};
-
-}  // namespace
-
 Primary build_primary(const PathContext& context, const glm::dvec3& position,
                       const glm::dvec3& dir) {
   const AtmosphereParams& params = *context.params;
@@ -70,30 +57,11 @@ Primary build_primary(const PathContext& context, const glm::dvec3& position,
   const FogWindow window =
       fog_window(params, position, dir, *segment, segment->end_m, options.view_samples, view_nodes);
   const auto shadow = intersect_planet_shadow(position, dir, context.sun, params.bottom_radius_m);
-  std::array<Piece, 5> pieces{};
-  size_t piece_count = 0;
-  const auto add_piece = [&](double from, double to, bool fog) {
-    if (shadow) {
-      for (const double cut : {shadow->near_m, shadow->far_m}) {
-        if (cut > from && cut < to) {
-          pieces[piece_count++] = {from, cut, fog};
-          from = cut;
-        }
-      }
-    }
-    if (to > from) pieces[piece_count++] = {from, to, fog};
-  };
-  const double end = segment->end_m;
-  if (window.end_m > window.begin_m) {
-    add_piece(segment->start_m, std::min(window.begin_m, end), false);
-    add_piece(window.begin_m, std::min(window.end_m, end), true);
-    add_piece(window.end_m, end, false);
-  } else {
-    add_piece(segment->start_m, end, false);
-  }
+  // The reference's pieces of the view ray.
+  const ViewPieces pieces = view_pieces(segment->start_m, segment->end_m, window, shadow);
   thread_local std::vector<PathNode> nodes;
-  for (size_t p = 0; p < piece_count; ++p) {
-    const Piece& piece = pieces[p];
+  for (size_t p = 0; p < pieces.count; ++p) {
+    const ViewPiece& piece = pieces.pieces[p];
     path_nodes(piece.start_m, piece.end_m, -glm::dot(position, dir), options.view_samples, nodes);
     double interval_start = piece.start_m;
     for (const auto& node : nodes) {

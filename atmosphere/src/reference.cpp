@@ -15,6 +15,7 @@
 #include "atmosphere/phase.h"
 #include "atmosphere/units.h"
 #include "fog_window.h"
+#include "parallel_rows.h"
 #include "path_quadrature.h"
 
 namespace atmosphere {
@@ -75,15 +76,6 @@ std::optional<ColumnDensity> sun_column(const AtmosphereParams& params, const gl
   return column_density(params, r, mu_s, distance_to_top(r, mu_s, params.top_radius_m), samples);
 }
 
-// A part of a view ray, [start_m, end_m] from the camera, inside or outside the
-// fog window and inside or outside the planet's shadow: the integrand is smooth
-// on each part.
-struct ViewPiece {
-  double start_m;
-  double end_m;
-  bool fog;
-};
-
 // The whole ray (to the boundary or the ground, with the ground and the sun disk)
 // or, given `scene_distance_m`, the segment to a scene point that far along it.
 RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
@@ -118,26 +110,7 @@ RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
     // (from 9 km, sun -3 deg, looking away from it along the horizon, against 4x
     // the nodes); split there, the pieces converge at second order again.
     const auto shadow = intersect_planet_shadow(position, dir, sun, params.bottom_radius_m);
-    std::array<ViewPiece, 5> pieces{};  // up to 3 of the fog, each cut (2) adds one
-    size_t piece_count = 0;
-    const auto add_piece = [&](double from, double to, bool fog) {
-      if (shadow) {
-        for (const double cut : {shadow->near_m, shadow->far_m}) {
-          if (cut > from && cut < to) {
-            pieces[piece_count++] = {from, cut, fog};
-            from = cut;
-          }
-        }
-      }
-      if (to > from) pieces[piece_count++] = {from, to, fog};
-    };
-    if (window.end_m > window.begin_m) {
-      add_piece(segment->start_m, std::min(window.begin_m, end), false);
-      add_piece(window.begin_m, std::min(window.end_m, end), true);
-      add_piece(window.end_m, end, false);
-    } else {
-      add_piece(segment->start_m, end, false);
-    }
+    const detail::ViewPieces pieces = detail::view_pieces(segment->start_m, end, window, shadow);
 
     thread_local std::vector<detail::PathNode> nodes;
     const double rayleigh_phase_value = rayleigh_phase(nu);
@@ -145,8 +118,8 @@ RayResult trace_ray(const ReferenceIntegrator& ref, const glm::dvec3& position,
     const FogParams* fog = detail::fog_medium(params);
     const double fog_phase_value = fog ? henyey_greenstein_phase(fog->g, nu) : 0.0;
     ColumnDensity to_camera;  // column density from the camera to the current node
-    for (size_t p = 0; p < piece_count; ++p) {
-      const ViewPiece& piece = pieces[p];
+    for (size_t p = 0; p < pieces.count; ++p) {
+      const detail::ViewPiece& piece = pieces.pieces[p];
       // Each piece gets the full node count: a fog a few hundred metres deep on a
       // ray hundreds of kilometres long still gets its nodes, and so does the
       // sunlit piece beside the shadow, where the sunlight rises steeply from
@@ -259,14 +232,12 @@ Image ReferenceIntegrator::render(const SkyView& view, ReferenceCost* cost,
   const glm::dvec3 forward = camera_forward(view.camera);
   const bool eye_plane = params_.fog && params_.fog->distance == FogDistance::kEyePlane;
   const int height = view.camera.height;
-  std::atomic<int> next_row{0};
-  std::atomic<int> rows_done{0};
   std::atomic<std::uint64_t> view_samples{0}, shadow_samples{0};
   // Rows are handed out one at a time; each pixel depends only on its own ray, so
   // the image is the same whatever the thread count or scheduling.
-  auto work = [&] {
+  const auto rows = [&](const std::function<int()>& next) {
     Counters counters;
-    for (int y = next_row++; y < height; y = next_row++) {
+    for (int y = next(); y < height; y = next()) {
       for (int x = 0; x < view.camera.width; ++x) {
         const auto dir = view_direction(view.camera, x + 0.5, y + 0.5);
         if (!dir) {
@@ -288,24 +259,15 @@ Image ReferenceIntegrator::render(const SkyView& view, ReferenceCost* cost,
         const glm::dvec3 rgb = xyz_to_linear_srgb(spectrum_to_xyz(xyz_weights_, total));
         image.at(x, y) = glm::vec4(glm::vec3(rgb), 1.0f);
       }
-      ++rows_done;
     }
     view_samples += counters.view;
     shadow_samples += counters.shadow;
   };
-  int threads = options_.threads > 0 ? options_.threads
-                                     : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, height));
-  std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(work);
-  if (progress) {
-    while (rows_done.load() < height) {
-      progress(static_cast<double>(rows_done.load()) / height);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    progress(1.0);
-  }
-  for (auto& t : pool) t.join();
+  detail::parallel_rows(height,
+                        options_.threads > 0
+                            ? options_.threads
+                            : static_cast<int>(std::thread::hardware_concurrency()),
+                        rows, progress);
   if (cost) {
     cost->view_samples = view_samples.load();
     cost->shadow_samples = shadow_samples.load();
