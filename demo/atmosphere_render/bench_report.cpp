@@ -144,8 +144,8 @@ std::string bench_markdown(const BenchResult& result, const std::string& frame_s
      << ". Cost: the demo scene (sky, aerial perspective and OpenGL exp2 fog) at " << frame_size
      << ", every per-frame table rebuilt every frame, median frame time (glFinish) as a ratio "
         "to an empty full-screen pass timed just before it (`ratio`); `tables ms` is the "
-        "per-frame table builds inside it. Error: against the double-precision reference (48 "
-        "wavelengths), the worst over "
+        "per-frame table builds inside it. Single scattering, frames and errors alike. Error: "
+        "against the double-precision reference (48 wavelengths), the worst over "
      << sky_views << " sky views and " << scene_views
      << " demo-scene views of each view's mean and p99 relative luminance error (dL) and "
         "CIEDE2000 (dE00). `front`: no other configuration is clearly better "

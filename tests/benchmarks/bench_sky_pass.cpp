@@ -21,7 +21,11 @@
 //   the sky-view table (the default since, LP_NUM_THREADS=0): spectral built
 //   once 20.4 ms = 25x, rebuilt every frame 160 ms = 196x (rgb 60.9 ms = 75x),
 //   against the march's rgb 1447 ms = 1773x and spectral 4817 ms = 5900x in the
-//   same run (empty pass 0.82 ms).
+//   same run (empty pass 0.82 ms);
+//   with multiple scattering (its table looked up at every node, the default
+//   since): built once 21.8 ms = 18.3x, rebuilt 212 ms = 178x (rgb 71.4 ms =
+//   60x), the march rgb 1730 ms = 1450x, spectral 7493 ms = 6279x (empty pass
+//   1.19 ms, a busier machine).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
