@@ -91,7 +91,12 @@ struct QualitySettings {
   // zenith cosine and of altitude, [2, 256]; directions per texel, zenith
   // cosines [1, 64] times azimuths over half the circle [1, 64] (the mirror
   // half comes free); march nodes along each direction, [2, 256]. Built on
-  // the GPU when the atmosphere changes.
+  // the GPU when the atmosphere changes. The defaults from atmosphere-compare
+  // --scattering-orders all --ms-table (earth, fisheye from 0 m and 10 km,
+  // sun 2 and 30 deg, mean luminance error against the path tracer): 8
+  // zenith directions err by up to 1.4 % more than 16, 32 gain up to 0.3 %;
+  // 32 rows of altitude, 20 nodes or 2 azimuth directions change < 0.1 %,
+  // 16 texels of the sun's cosine 0.3 % at sun 2 deg.
   int multiple_scattering_width = 32;
   int multiple_scattering_height = 16;
   int multiple_scattering_zenith_directions = 16;

@@ -40,9 +40,10 @@
 //  - Atmosphere tables (prepare(), draw(), composite(), when the transmittance
 //    table is rebuilt or the RGB colour fit rerun): the current program, the
 //    vertex array binding and GL_ARRAY_BUFFER; the draw and read framebuffer
-//    bindings and the viewport; the active texture unit and units T's and
-//    T + 1's GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D and sampler
-//    bindings; the generic GL_UNIFORM_BUFFER binding and the indexed bindings
+//    bindings and the viewport; the active texture unit and units T's,
+//    T + 1's and T + 4's GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D and
+//    sampler bindings (T + 4: the multiple-scattering table, when a draw with
+//    multiple scattering builds it); the generic GL_UNIFORM_BUFFER binding and the indexed bindings
 //    B and B + 1; the pixel unpack parameters (GL_UNPACK_ALIGNMENT,
 //    _ROW_LENGTH, _IMAGE_HEIGHT, _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES,
 //    _SWAP_BYTES, _LSB_FIRST) and the GL_PIXEL_UNPACK_BUFFER binding; the
@@ -56,14 +57,13 @@
 //    bindings B and B + 1 (buffer, offset and size).
 //  - Sky pass (draw()): the current program and vertex array binding,
 //    GL_ARRAY_BUFFER; the draw and read framebuffer bindings and the viewport;
-//    the active texture unit, units T's and T + 1's GL_TEXTURE_2D,
+//    the active texture unit, units T's, T + 1's and T + 4's GL_TEXTURE_2D,
 //    GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D and sampler bindings (T + 1: the
-//    sky-view table); uniform bindings B, B + 1; the enables GL_BLEND,
-//    GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST,
-//    GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE,
-//    GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all disabled while the sky is drawn, so
-//    the values written are exactly those the output mode defines, except
-//    GL_DEPTH_TEST for a SceneView), the colour write mask, the polygon mode, and
+//    sky-view table; T + 4: the multiple-scattering table); uniform bindings B, B + 1; the enables
+//    GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_FRAMEBUFFER_SRGB,
+//    GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all
+//    disabled while the sky is drawn, so the values written are exactly those the output mode
+//    defines, except GL_DEPTH_TEST for a SceneView), the colour write mask, the polygon mode, and
 //    glDepthFunc / glDepthMask. With a SceneView the sky is drawn at the far
 //    plane with the depth test on (GL_LEQUAL, or GL_GEQUAL for reversed Z) and
 //    depth writes off: where the framebuffer's depth buffer holds geometry, the
