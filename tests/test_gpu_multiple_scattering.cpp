@@ -128,8 +128,9 @@ TEST(GpuMultipleScattering, TableIsItsCpuTwins) {
 }
 
 // The table is built when a draw first asks for multiple scattering, rebuilt
-// when what it reads changes (the ground's albedo), and not for what it does
-// not read (a GL fog mode) or for a draw without multiple scattering.
+// when what it reads changes (the ground's albedo, a fog medium, its phase
+// function), and not for what it does not read (a GL fog mode) or for a draw
+// without multiple scattering.
 TEST(GpuMultipleScattering, RebuiltOnlyWhenItsInputsChange) {
   Result<SkyRenderer> r = SkyRenderer::create(shared_context().loader());
   ASSERT_TRUE(r.ok()) << r.message();
@@ -150,6 +151,14 @@ TEST(GpuMultipleScattering, RebuiltOnlyWhenItsInputsChange) {
   ASSERT_TRUE(renderer.set_atmosphere(params).ok());
   ASSERT_TRUE(render_view(renderer, view).ok());
   EXPECT_TRUE(renderer.last_report().multiple_scattering_built) << "the ground's albedo";
+  params = with_height_fog();
+  ASSERT_TRUE(renderer.set_atmosphere(params).ok());
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  EXPECT_TRUE(renderer.last_report().multiple_scattering_built) << "a fog medium";
+  params.fog->g = params.fog->g + 0.1;
+  ASSERT_TRUE(renderer.set_atmosphere(params).ok());
+  ASSERT_TRUE(render_view(renderer, view).ok());
+  EXPECT_TRUE(renderer.last_report().multiple_scattering_built) << "the fog's phase function";
 }
 
 // The reference for multiple scattering: the reference integrator's single

@@ -18,6 +18,7 @@
 #include "atmosphere/path_tracer.h"
 #include "atmosphere/scattering_orders.h"
 #include "atmosphere/units.h"
+#include "support/scattering_orders_grid.h"
 
 namespace atmosphere {
 namespace {
@@ -28,14 +29,7 @@ TEST(MultipleScatteringReferences, PathTracerAndSuccessiveOrdersAgreeOrderByOrde
   const AtmosphereParams params = earth_preset();
   ScatteringOrdersOptions fine;
   fine.max_orders = kOrders;
-  ScatteringOrdersOptions coarse = fine;
-  coarse.r_size /= 2;
-  coarse.mu_size /= 2;
-  coarse.mu_s_size /= 2;
-  coarse.azimuth_size /= 2;
-  coarse.sphere_mu_size /= 2;
-  coarse.sphere_azimuth_size /= 2;
-  coarse.ray_samples /= 2;
+  const ScatteringOrdersOptions coarse = testing::halved(fine);
   Result<ScatteringOrders> sos = ScatteringOrders::create(params, fine);
   Result<ScatteringOrders> sos_coarse = ScatteringOrders::create(params, coarse);
   ASSERT_TRUE(sos.ok() && sos_coarse.ok()) << sos.message() << sos_coarse.message();

@@ -17,6 +17,7 @@
 #include "atmosphere/scattering_orders.h"
 #include "atmosphere/units.h"
 #include "scattering_orders_tables.h"
+#include "support/scattering_orders_grid.h"
 
 namespace atmosphere {
 namespace {
@@ -52,22 +53,6 @@ ScatteringOrdersOptions with_orders(int orders,
   ScatteringOrdersOptions o;
   o.max_orders = orders;
   o.wavelengths_nm = std::move(wavelengths_nm);
-  return o;
-}
-
-// Half the nodes of `o` in every dimension of every grid and quadrature (the
-// "N/2" of a refinement study whose "N" is `o`).
-ScatteringOrdersOptions halved(ScatteringOrdersOptions o) {
-  o.r_size /= 2;
-  o.mu_size /= 2;
-  o.mu_s_size /= 2;
-  o.azimuth_size = (o.azimuth_size + 1) / 2;
-  o.sphere_mu_size /= 2;
-  o.sphere_azimuth_size /= 2;
-  o.ray_samples /= 2;
-  o.trace_samples /= 2;
-  o.transmittance_r_size /= 2;
-  o.transmittance_mu_size /= 2;
   return o;
 }
 
@@ -234,7 +219,7 @@ TEST(ScatteringOrders, Order2MatchesABruteForceDoubleIntegral) {
   p.ground_albedo = SpectrumSpec::constant(kAlbedo);
   const std::vector<double> nm = {550.0};
   const ScatteringOrders fine = build(p, with_orders(2, nm));
-  const ScatteringOrders coarse = build(p, halved(with_orders(2, nm)));
+  const ScatteringOrders coarse = build(p, testing::halved(with_orders(2, nm)));
   ReferenceOptions ro;
   ro.wavelengths_nm = nm;
   ro.view_samples = 64;
@@ -272,7 +257,7 @@ TEST(ScatteringOrders, ConvergesWithTheGrid) {
   //   measured (order 2, order 3):  noon 0.16%, 0.86%   sunset 3.4%, 3.2%
   //                                 twilight 8.3%, 10.5%   nadir 0.62%, 0.34%
   const ScatteringOrders& fine = earth_default();
-  const ScatteringOrders coarse = build(earth_preset(), halved(with_orders(3)));
+  const ScatteringOrders coarse = build(earth_preset(), testing::halved(with_orders(3)));
   const double guard[4][2] = {{0.003, 0.015}, {0.05, 0.05}, {0.125, 0.16}, {0.01, 0.006}};
   for (size_t view = 0; view < 4; ++view) {
     const View& v = kViews[view];
@@ -338,7 +323,7 @@ TEST(ScatteringOrders, ColumnTableIsSecondOrder) {
 }
 
 TEST(ScatteringOrders, DeterministicWhateverTheThreadCount) {
-  ScatteringOrdersOptions o = halved(halved(with_orders(3)));
+  ScatteringOrdersOptions o = testing::halved(testing::halved(with_orders(3)));
   o.threads = 1;
   const ScatteringOrders one = build(earth_preset(), o);
   o.threads = 2;

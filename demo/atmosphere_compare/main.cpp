@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
                  "Multiple-scattering tables WxHxZxAxS[xI] (size, zenith and azimuth "
                  "directions, samples, iterations), one or more");
   app.add_option("--ms-orders", ms_orders,
-                 "Path tracer: the highest order (0: every order), to measure orders 2..N")
-      ->check(CLI::Range(0, 1000))
+                 "Path tracer: the highest order, 0 (every order) or N >= 2 (orders 2..N)")
+      ->check(CLI::IsMember({0}) | CLI::Range(2, 1000))
       ->capture_default_str();
   app.add_option("--ms-wavelengths", ms_wavelengths, "Path tracer wavelengths")
       ->check(CLI::Range(1, 64))
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
   tracer_options.wavelengths_nm = uniform_wavelengths(ms_wavelengths);
   tracer_options.samples = ms_samples;
   tracer_options.min_order = 2;
-  tracer_options.max_orders = ms_orders == 1 ? 2 : ms_orders;
+  tracer_options.max_orders = ms_orders;
   tracer_options.sun_disk = false;
   tracer_options.view_samples = reference_view_samples;
   tracer_options.shadow_samples = reference_shadow_samples;

@@ -138,25 +138,19 @@ Status GpuAtmosphere::update_multiple_scattering(const QualitySettings& quality,
   shape.samples = quality.multiple_scattering_samples;
   shape.iterations = quality.multiple_scattering_iterations;
   shape.fog_medium = uniforms_.fog.mode == shader::kFogMedium;
-  // The key: the block as the table reads it, then the shape.
+  // The key: the block as the table reads it, then the transmittance table's
+  // key (a new shape makes a new pass, whose key starts empty).
   shader::AtmosphereUniforms read = uniforms_;
   read.fog = shader::FogParameters{};
   if (shape.fog_medium) {
     read.fog.mode = shader::kFogMedium;
+    read.fog.g = uniforms_.fog.g;
     read.fog.profile = uniforms_.fog.profile;
   }
   for (shader::BandColour& c : read.colours) c = shader::BandColour{};
-  const int fields[] = {shape.bands,
-                        shape.width,
-                        shape.height,
-                        shape.zenith_directions,
-                        shape.azimuth_directions,
-                        shape.samples,
-                        shape.iterations,
-                        shape.fog_medium ? 1 : 0};
-  std::vector<unsigned char> key(sizeof read + sizeof fields);
+  std::vector<unsigned char> key(sizeof read + table_key_.size() * sizeof(double));
   std::memcpy(key.data(), &read, sizeof read);
-  std::memcpy(key.data() + sizeof read, fields, sizeof fields);
+  std::memcpy(key.data() + sizeof read, table_key_.data(), table_key_.size() * sizeof(double));
   if (!multiple_scattering_ || multiple_scattering_->shape() != shape) {
     multiple_scattering_.reset();
     multiple_scattering_key_.clear();

@@ -77,8 +77,9 @@ class GpuAtmosphere {
   std::vector<glm::dvec3> fit_weights_;
   std::optional<ColourFitPass> colour_fit_;  // the fit's GPU pass, made on the first fit
   std::optional<MultipleScatteringPass> multiple_scattering_;
-  // What multiple_scattering_ holds: the atmosphere block (without the GL fog
-  // modes and the colour weights, which it does not depend on) and its shape.
+  // What multiple_scattering_ holds: the atmosphere block without the GL fog
+  // modes and the colour weights, which it does not depend on (its shape is
+  // the pass's own).
   std::vector<unsigned char> multiple_scattering_key_;
   GlName sampler_;
   GlName atmosphere_buffer_;
