@@ -16,6 +16,7 @@ packages=(
   build-essential cmake pkg-config
   libglm-dev libstb-dev libosmesa6-dev libgl-dev libglfw3-dev
   nlohmann-json3-dev libcli11-dev
+  libopenexr-dev libimgui-dev xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )
