@@ -17,20 +17,22 @@ target_link_libraries(atmosphere_test_support PUBLIC atmosphere::atmosphere atmo
                                                      GTest::gtest nlohmann_json::nlohmann_json)
 atmosphere_warnings(atmosphere_test_support)
 
-# Tests that see atmosphere-render's demo scene and camera (its geometry, to
-# know where the scene is in an image); built only with the demo.
-set(ATMOSPHERE_SCENE_TESTS test_demo_scene test_scene_camera test_cli_render)
+# Tests that link atmosphere-render's support library: its demo scene and camera
+# (their geometry, to know where the scene is in an image) and its snapshot
+# check; built only with the demo.
+set(ATMOSPHERE_RENDER_SUPPORT_TESTS test_demo_scene test_scene_camera test_cli_render
+    test_snapshot_check)
 
 foreach(source ${ATMOSPHERE_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
-  list(FIND ATMOSPHERE_SCENE_TESTS ${name} scene_test)
-  if(scene_test GREATER -1 AND NOT TARGET atmosphere_render_scene)
+  list(FIND ATMOSPHERE_RENDER_SUPPORT_TESTS ${name} support_test)
+  if(support_test GREATER -1 AND NOT TARGET atmosphere_render_support)
     continue()
   endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE atmosphere_test_support GTest::gtest_main)
-  if(scene_test GREATER -1)
-    target_link_libraries(${name} PRIVATE atmosphere_render_scene)
+  if(support_test GREATER -1)
+    target_link_libraries(${name} PRIVATE atmosphere_render_support)
   endif()
   target_compile_definitions(${name} PRIVATE
     ATMOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -93,6 +93,13 @@ double quantile(std::vector<double> values, double p) {
   return values[index];
 }
 
+double relative_luminance_error(const glm::dvec3& test, const glm::dvec3& reference,
+                                double luminance_floor) {
+  const double y_r = luminance_of_linear_srgb(reference);
+  const double y_t = luminance_of_linear_srgb(test);
+  return std::isfinite(y_t) ? std::abs(y_t - y_r) / std::max(y_r, luminance_floor) : 1e30;
+}
+
 ImageDifference compare_images(const Image& test, const Image& reference,
                                const CompareOptions& options) {
   ImageDifference out;
@@ -110,9 +117,14 @@ ImageDifference compare_images(const Image& test, const Image& reference,
     }
   }
   out.mean_luminance = sky_pixels > 0 ? luminance_sum / sky_pixels : 0.0;
-  out.exposure = options.exposure > 0.0     ? options.exposure
+  out.exposure = options.display_values     ? 0.0
+                 : options.exposure > 0.0   ? options.exposure
                  : out.mean_luminance > 0.0 ? std::log(2.0) / out.mean_luminance
                                             : kDefaultExposure;
+  // What a display shows: the tone-mapped radiance, or the display values as given.
+  const auto displayed = [&](const glm::dvec3& rgb) {
+    return options.display_values ? rgb : tone_map(rgb, out.exposure);
+  };
   const glm::dvec3 white = d65_white_xyz();
   std::vector<double> relative;
   std::vector<double> delta_e;
@@ -125,13 +137,9 @@ ImageDifference compare_images(const Image& test, const Image& reference,
     if (r.w <= 0.0f) continue;
     const glm::dvec3 rgb_r(r);
     const glm::dvec3 rgb_t(t);
-    const double y_r = luminance_of_linear_srgb(rgb_r);
-    const double y_t = luminance_of_linear_srgb(rgb_t);
-    const double e =
-        std::isfinite(y_t) ? std::abs(y_t - y_r) / std::max(y_r, options.luminance_floor) : 1e30;
-    relative.push_back(e);
-    const glm::dvec3 lab_r = xyz_to_lab(linear_srgb_to_xyz(tone_map(rgb_r, out.exposure)), white);
-    const glm::dvec3 lab_t = xyz_to_lab(linear_srgb_to_xyz(tone_map(rgb_t, out.exposure)), white);
+    relative.push_back(relative_luminance_error(rgb_t, rgb_r, options.luminance_floor));
+    const glm::dvec3 lab_r = xyz_to_lab(linear_srgb_to_xyz(displayed(rgb_r)), white);
+    const glm::dvec3 lab_t = xyz_to_lab(linear_srgb_to_xyz(displayed(rgb_t)), white);
     const double de = ciede2000(lab_r, lab_t);
     delta_e.push_back(std::isfinite(de) ? de : 1e30);
   }

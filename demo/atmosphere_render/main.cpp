@@ -15,13 +15,14 @@ int main(int argc, char** argv) {
   const Command render = add_render_command(app);
   const Command probe = add_probe_command(app);
   const Command bench = add_bench_command(app);
+  const Command compare = add_compare_command(app);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "atmosphere-render: error: " << e.what() << "\n"
-              << "Run 'atmosphere-render [render|probe|bench] --help' for the options.\n";
+              << "Run 'atmosphere-render COMMAND --help' for a command's options.\n";
     return kExitUsage;
   }
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     if (render.app->parsed()) return render.run();
     if (probe.app->parsed()) return probe.run();
     if (bench.app->parsed()) return bench.run();
+    if (compare.app->parsed()) return compare.run();
   } catch (const std::exception& e) {
     std::cerr << "atmosphere-render: error: " << e.what() << "\n";
     return kExitFailure;

@@ -25,7 +25,17 @@ struct CompareOptions {
   // Exposure for the colour difference (cd^-1 m^2); 0: chosen from the reference
   // so that its mean luminance maps to 1/2 (exposure = ln 2 / mean Y).
   double exposure = 0.0;
+  // The images hold display values (linear in [0, 1], after the tone map: a
+  // decoded PNG) rather than radiance: the colour difference takes them as they
+  // are, with no exposure or tone map (ImageDifference::exposure is then 0), and
+  // the luminance floor is in the same display units.
+  bool display_values = false;
 };
+
+// One pixel's relative luminance error, |Y_test - Y_ref| / max(Y_ref, floor), of
+// linear sRGB colours; 1e30 where the test's luminance is not finite.
+double relative_luminance_error(const glm::dvec3& test, const glm::dvec3& reference,
+                                double luminance_floor);
 
 struct ImageDifference {
   int pixels = 0;  // compared (alpha > 0 in the reference)
@@ -35,7 +45,7 @@ struct ImageDifference {
   double mean_delta_e2000 = 0.0;
   double p99_delta_e2000 = 0.0;
   double max_delta_e2000 = 0.0;
-  double exposure = 0.0;        // used for the colour difference
+  double exposure = 0.0;        // used for the colour difference (0 for display values)
   double mean_luminance = 0.0;  // of the reference, cd m^-2
   int alpha_mismatches = 0;     // pixels where one image has a ray and the other not
 };
