@@ -193,9 +193,9 @@ std::vector<std::string> judge(const atmosphere::ImageDifference& d, const Snaps
   delta_e("mean CIEDE2000", d.mean_delta_e2000, t.mean_de);
   delta_e("p99 CIEDE2000", d.p99_delta_e2000, t.p99_de);
   if (d.alpha_mismatches > t.alpha_mismatches) {
-    failures.push_back(std::to_string(d.alpha_mismatches) +
-                       " pixels with a view ray in one image only > " +
-                       std::to_string(t.alpha_mismatches));
+    failures.push_back("alpha mismatches " + std::to_string(d.alpha_mismatches) + " > " +
+                       std::to_string(t.alpha_mismatches) +
+                       " (pixels with a view ray in one image only)");
   }
   return failures;
 }

@@ -37,18 +37,21 @@ constexpr int kExitImagesDiffer = 3;
 // What a snapshot must hold: each statistic at most its threshold (a value equal
 // to the threshold holds; a threshold of 0 demands an exact match).
 //
-// Defaults: the platform noise of a render (another Mesa/LLVM, CPU or GPU; the
-// project's own golden tests bound it at 1e-3 relative on 99.5% of the pixels,
-// up to 5e-2 on the rest) is at most ~0.13% mean and 0.1% p99 relative
-// luminance, a few hundredths of a CIEDE2000 unit; a visible change of the sky
-// is about 1 CIEDE2000 unit (the just-noticeable difference) on many pixels.
-// The defaults sit between: several times above the noise, at or below what a
-// viewer notices. docs/snapshot_checks.md shows what they catch.
+// Defaults, between the noise of a render and a change of the sky (measured in
+// docs/snapshot_checks.md): the platform noise of a render (another Mesa/LLVM,
+// CPU or GPU; the project's golden tests bound it at 1e-3 relative on 99.5% of
+// the pixels) is at most ~0.13% mean and 0.1% p99 relative luminance error; a
+// PNG golden adds its 8-bit rounding, where noise moves a value across a
+// rounding boundary: one code step is up to 1.7% relative luminance at codes >=
+// 128 (6.1% at the luminance floor) and up to 1.22 CIEDE2000 anywhere. The means
+// sit 4x above what noise of 3e-3 on every channel gives, the p99s above one
+// PNG step; a 2% change of the Rayleigh scattering, 5% of the aerosols or 1
+// degree of sun azimuth fails them.
 struct SnapshotThresholds {
   double mean = 0.005;       // mean relative luminance error (fraction: 0.005 is 0.5%)
   double p99 = 0.02;         // 99th percentile of the relative luminance error (fraction)
   double mean_de = 0.5;      // mean CIEDE2000
-  double p99_de = 1.0;       // 99th percentile of CIEDE2000
+  double p99_de = 2.0;       // 99th percentile of CIEDE2000
   int alpha_mismatches = 0;  // pixels with a view ray (alpha > 0) in one image only
 };
 
