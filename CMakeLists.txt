@@ -16,6 +16,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+# OpenEXR 3 (Debian's libopenexr-dev): the .exr files of the headless library.
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
 
 include(cmake/Warnings.cmake)
 include(cmake/EmbedFiles.cmake)

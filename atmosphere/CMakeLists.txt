@@ -33,5 +33,6 @@ add_library(atmosphere_headless ${ATMOSPHERE_HEADLESS_SOURCES})
 add_library(atmosphere::headless ALIAS atmosphere_headless)
 target_include_directories(atmosphere_headless PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(atmosphere_headless SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(atmosphere_headless PUBLIC atmosphere PRIVATE PkgConfig::OSMESA)
+target_link_libraries(atmosphere_headless PUBLIC atmosphere PRIVATE PkgConfig::OSMESA
+                                                                     OpenEXR::OpenEXR)
 atmosphere_warnings(atmosphere_headless)

@@ -49,6 +49,12 @@ foreach(source ${ATMOSPHERE_TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}" TIMEOUT 600)
 endforeach()
 
+# test_image_io writes EXR files the library never writes (half, grey, unsigned
+# int channels) to test the reader, so it uses OpenEXR directly.
+if(TARGET test_image_io)
+  target_link_libraries(test_image_io PRIVATE OpenEXR::OpenEXR)
+endif()
+
 add_subdirectory(benchmarks)
 
 # Formatting is part of the tests where clang-format is installed.

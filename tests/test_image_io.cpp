@@ -1,6 +1,12 @@
-// Image files: PFM round trips bit for bit, PNGs read back as written, the
-// display encoding (tone map + sRGB curve) of known values, and atomic writes that
-// never leave a half-written file or a temporary behind.
+// Image files: PFM and OpenEXR round trips bit for bit, Radiance RGBE within its
+// derived precision, PNGs read back as written, the display encoding (tone map +
+// sRGB curve) of known values, read_image's dispatch, readers that reject damaged
+// files naming them, and atomic writes that never leave a half-written file or a
+// temporary behind.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "atmosphere/colour.h"
 #include "atmosphere/image_io.h"
 
 namespace atmosphere {
@@ -248,27 +255,39 @@ TEST(ImageIo, WriteImageChoosesByExtension) {
   const Image image = test_image(4, 3);
   ASSERT_TRUE(write_image(dir + "/a.png", image).ok());
   ASSERT_TRUE(write_image(dir + "/b.PFM", image).ok());
+  ASSERT_TRUE(write_image(dir + "/c.Exr", image).ok());
+  ASSERT_TRUE(write_image(dir + "/d.hdr", image).ok());
   const std::vector<std::uint8_t> png = file_bytes(dir + "/a.png");
   ASSERT_GE(png.size(), 8u);
   EXPECT_EQ(std::string(png.begin() + 1, png.begin() + 4), "PNG");
   const std::vector<std::uint8_t> pfm = file_bytes(dir + "/b.PFM");
   EXPECT_EQ(std::string(pfm.begin(), pfm.begin() + 3), "PF\n");
+  const std::vector<std::uint8_t> exr = file_bytes(dir + "/c.Exr");
+  ASSERT_GE(exr.size(), 4u);
+  EXPECT_EQ(std::vector<std::uint8_t>(exr.begin(), exr.begin() + 4),
+            (std::vector<std::uint8_t>{0x76, 0x2f, 0x31, 0x01}));  // the OpenEXR magic
+  const std::vector<std::uint8_t> hdr = file_bytes(dir + "/d.hdr");
+  EXPECT_EQ(std::string(hdr.begin(), hdr.begin() + 11), "#?RADIANCE\n");
+  EXPECT_TRUE(has_image_file_extension("x.EXR"));
+  EXPECT_TRUE(has_image_file_extension("x.hdr"));
   EXPECT_TRUE(has_image_file_extension("x/y.Png"));
   EXPECT_FALSE(has_image_file_extension("x.png/y"));
 
   for (const char* name : {"c.jpg", "d", "e.png.txt"}) {
     const Status bad = write_image(dir + "/" + name, image);
     ASSERT_FALSE(bad.ok()) << name;
-    EXPECT_NE(bad.message().find(".png"), std::string::npos) << bad.message();
-    EXPECT_NE(bad.message().find(".pfm"), std::string::npos) << bad.message();
+    for (const char* ext : {".png", ".pfm", ".exr", ".hdr"}) {
+      EXPECT_NE(bad.message().find(ext), std::string::npos) << bad.message();
+    }
   }
-  EXPECT_EQ(entries(dir).size(), 2u);
+  EXPECT_EQ(entries(dir).size(), 4u);
 }
 
 TEST(ImageIo, WritingIntoAMissingDirectoryFailsAndLeavesNothing) {
   const std::string dir = test_dir();
   const std::string missing = dir + "/no/such/dir";
-  for (const std::string& name : {missing + "/sky.png", missing + "/sky.pfm"}) {
+  for (const std::string& name :
+       {missing + "/sky.png", missing + "/sky.pfm", missing + "/sky.exr", missing + "/sky.hdr"}) {
     const Status status = write_image(name, test_image(2, 2));
     ASSERT_FALSE(status.ok());
     EXPECT_NE(status.message().find(name), std::string::npos) << status.message();
@@ -282,22 +301,24 @@ TEST(ImageIo, AFailedWriteLeavesNoTemporaryFile) {
   const std::string dir = test_dir();
   // The destination is a directory: the temporary file is written, the rename
   // fails, and the temporary must be gone.
-  fs::create_directory(dir + "/taken.png");
-  fs::create_directory(dir + "/taken.pfm");
-  for (const std::string& name : {dir + "/taken.png", dir + "/taken.pfm"}) {
-    const Status status = write_image(name, test_image(3, 3));
+  const std::vector<std::string> taken = {"taken.exr", "taken.hdr", "taken.pfm", "taken.png"};
+  for (const std::string& name : taken) {
+    fs::create_directory(dir + "/" + name);
+    const Status status = write_image(dir + "/" + name, test_image(9, 3));
     ASSERT_FALSE(status.ok());
     EXPECT_NE(status.message().find(name), std::string::npos) << status.message();
+    EXPECT_TRUE(fs::is_empty(dir + "/" + name));
   }
   std::vector<std::string> names = entries(dir);
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"taken.pfm", "taken.png"}));
-  EXPECT_TRUE(fs::is_empty(dir + "/taken.png"));
+  EXPECT_EQ(names, taken);
 
   // An empty image is refused before anything is created.
   EXPECT_FALSE(write_png(dir + "/empty.png", Image()).ok());
   EXPECT_FALSE(write_pfm(dir + "/empty.pfm", Image()).ok());
-  EXPECT_EQ(entries(dir).size(), 2u);
+  EXPECT_FALSE(write_exr(dir + "/empty.exr", Image()).ok());
+  EXPECT_FALSE(write_hdr(dir + "/empty.hdr", Image()).ok());
+  EXPECT_EQ(entries(dir).size(), 4u);
 }
 
 TEST(ImageIo, OverwritingReplacesTheFileWhole) {
@@ -311,6 +332,315 @@ TEST(ImageIo, OverwritingReplacesTheFileWhole) {
   EXPECT_EQ(read->height, 1);
   EXPECT_EQ(file_bytes(path).size(), std::string("PF\n2 1\n-1.0\n").size() + 2 * 12);
   EXPECT_EQ(entries(dir), std::vector<std::string>{"sky.pfm"});
+}
+
+TEST(ImageIo, OverwritingAnExrOrHdrReplacesTheFileWhole) {
+  const std::string dir = test_dir();
+  for (const std::string name : {"sky.exr", "sky.hdr"}) {
+    const std::string path = dir + "/" + name;
+    ASSERT_TRUE(write_image(path, test_image(32, 16)).ok());
+    ASSERT_TRUE(write_image(path, test_image(3, 2)).ok());
+    const Result<Image> read = read_image(path);
+    ASSERT_TRUE(read.ok()) << read.message();
+    EXPECT_EQ(read->width, 3);
+    EXPECT_EQ(read->height, 2);
+  }
+  std::vector<std::string> names = entries(dir);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"sky.exr", "sky.hdr"}));
+}
+
+TEST(ImageIo, ExrRoundTripIsBitExact) {
+  const std::string dir = test_dir();
+  const Image image = test_image(7, 5);  // every pixel opaque: an RGB file
+  const std::string path = dir + "/image.exr";
+  const Status written = write_exr(path, image);
+  ASSERT_TRUE(written.ok()) << written.message();
+  const Result<Image> read = read_exr(path);
+  ASSERT_TRUE(read.ok()) << read.message();
+  ASSERT_EQ(read->width, 7);
+  ASSERT_EQ(read->height, 5);
+  for (int y = 0; y < 5; ++y) {
+    for (int x = 0; x < 7; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(same_bits(read->at(x, y)[c], image.at(x, y)[c]))
+            << "pixel " << x << "," << y << " channel " << c;
+      }
+      EXPECT_EQ(read->at(x, y).a, 1.0f);
+    }
+  }
+}
+
+TEST(ImageIo, ExrStoresAlphaWhenAPixelHasNoRay) {
+  const std::string dir = test_dir();
+  Image image = test_image(4, 3);
+  image.at(1, 1) = glm::vec4(5.0f, 6.0f, 7.0f, 0.0f);  // no ray: written as 0 everywhere
+  image.at(2, 1).a = 0.25f;                            // fractional alpha kept as it is
+  ASSERT_TRUE(write_exr(dir + "/a.exr", image).ok());
+  const Result<Image> read = read_exr(dir + "/a.exr");
+  ASSERT_TRUE(read.ok()) << read.message();
+  EXPECT_EQ(read->at(1, 1), glm::vec4(0.0f));
+  EXPECT_EQ(read->at(2, 1), image.at(2, 1));
+  EXPECT_EQ(read->at(0, 0), image.at(0, 0));
+  EXPECT_EQ(read->at(3, 2), image.at(3, 2));
+}
+
+// Writes an EXR the library never writes itself: the given channels, all of one
+// type, each channel k of pixel i holding (i + 1) * (k + 1) / 4.
+void write_custom_exr(const std::string& path, int width, int height,
+                      const std::vector<std::string>& channels, Imf::PixelType type,
+                      Imath::V2i origin = Imath::V2i(0, 0)) {
+  Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(width - 1, height - 1)),
+                     Imath::Box2i(origin, origin + Imath::V2i(width - 1, height - 1)));
+  Imf::FrameBuffer frame;
+  static std::vector<std::vector<char>> storage;  // outlives the write below
+  storage.assign(channels.size(), std::vector<char>(static_cast<size_t>(width) * height * 4));
+  for (size_t k = 0; k < channels.size(); ++k) {
+    header.channels().insert(channels[k], Imf::Channel(type));
+    for (int i = 0; i < width * height; ++i) {
+      const float value = static_cast<float>(i + 1) * static_cast<float>(k + 1) / 4.0f;
+      char* slot = storage[k].data() + static_cast<size_t>(i) * 4;
+      if (type == Imf::HALF) {
+        const half h(value);
+        std::memcpy(slot, &h, sizeof h);
+      } else if (type == Imf::FLOAT) {
+        std::memcpy(slot, &value, sizeof value);
+      } else {
+        const auto u = static_cast<std::uint32_t>(i);
+        std::memcpy(slot, &u, sizeof u);
+      }
+    }
+    frame.insert(channels[k],
+                 Imf::Slice::Make(type, storage[k].data(), header.dataWindow(), 4, 4 * width));
+  }
+  Imf::OutputFile file(path.c_str(), header);
+  file.setFrameBuffer(frame);
+  file.writePixels(height);
+}
+
+TEST(ImageIo, ReadsHalfGreyAndOffsetExrFiles) {
+  const std::string dir = test_dir();
+  // Half RGBA (values k * (i + 1) / 4 are exact in half): alpha from the file.
+  write_custom_exr(dir + "/half.exr", 3, 2, {"R", "G", "B", "A"}, Imf::HALF);
+  const Result<Image> half_image = read_exr(dir + "/half.exr");
+  ASSERT_TRUE(half_image.ok()) << half_image.message();
+  EXPECT_EQ(half_image->at(0, 0), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
+  EXPECT_EQ(half_image->at(2, 1), glm::vec4(1.5f, 3.0f, 4.5f, 6.0f));
+  // Float grey: R = G = B = Y, alpha 1; a data window away from the origin.
+  write_custom_exr(dir + "/grey.exr", 2, 2, {"Y"}, Imf::FLOAT, Imath::V2i(-5, 7));
+  const Result<Image> grey = read_exr(dir + "/grey.exr");
+  ASSERT_TRUE(grey.ok()) << grey.message();
+  ASSERT_EQ(grey->width, 2);
+  EXPECT_EQ(grey->at(1, 0), glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  EXPECT_EQ(grey->at(1, 1), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f));
+  // Extra layers are ignored.
+  write_custom_exr(dir + "/layers.exr", 1, 1, {"B", "G", "R", "Z"}, Imf::FLOAT);
+  const Result<Image> layers = read_exr(dir + "/layers.exr");
+  ASSERT_TRUE(layers.ok()) << layers.message();
+  EXPECT_EQ(layers->at(0, 0), glm::vec4(0.75f, 0.5f, 0.25f, 1.0f));
+  // read_image dispatches by extension.
+  const Result<Image> dispatched = read_image(dir + "/half.exr");
+  ASSERT_TRUE(dispatched.ok()) << dispatched.message();
+  EXPECT_EQ(dispatched->pixels, half_image->pixels);
+}
+
+TEST(ImageIo, RejectsBadExr) {
+  const std::string dir = test_dir();
+  write_bytes(dir + "/magic.exr", "PF\n1 1\n-1.0\n" + std::string(12, '\0'));
+  write_custom_exr(dir + "/uint.exr", 2, 2, {"R", "G", "B"}, Imf::UINT);
+  write_custom_exr(dir + "/depth.exr", 2, 2, {"Z"}, Imf::FLOAT);
+  ASSERT_TRUE(write_exr(dir + "/whole.exr", test_image(64, 32)).ok());
+  const std::vector<std::uint8_t> whole = file_bytes(dir + "/whole.exr");
+  for (const size_t keep : {whole.size() / 2, whole.size() - 1, size_t{40}}) {
+    write_bytes(dir + "/cut" + std::to_string(keep) + ".exr",
+                std::string(whole.begin(), whole.begin() + static_cast<long>(keep)));
+  }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"magic", "magic number"},
+      {"uint", "unsigned integers"},
+      {"depth", "it has: Z"},
+      {"cut" + std::to_string(whole.size() / 2), ""},
+      {"cut" + std::to_string(whole.size() - 1), ""},
+      {"cut40", ""}};
+  for (const auto& [name, why] : cases) {
+    const std::string path = dir + "/" + name + ".exr";
+    const Result<Image> read = read_exr(path);
+    ASSERT_FALSE(read.ok()) << name;
+    EXPECT_NE(read.message().find(path), std::string::npos) << read.message();
+    EXPECT_NE(read.message().find("not a valid OpenEXR file"), std::string::npos) << read.message();
+    EXPECT_NE(read.message().find(why), std::string::npos) << read.message();
+  }
+  const Result<Image> missing = read_exr(dir + "/missing.exr");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.message().find("missing.exr"), std::string::npos) << missing.message();
+}
+
+// The bound on one channel's RGBE error, from how the two ends code it. stb's
+// writer takes e from frexp(max(r, g, b)) (2^(e-1) <= max < 2^e) and stores the
+// mantissa m = trunc(v * 256 / 2^e) in 8 bits, computing v * 256 / 2^e in float
+// (error below 256 * 2^-23 = 2^-15 of a step). read_hdr decodes (m + 0.5) * step,
+// step = 2^e / 256, the centre of m's interval, so |decoded - v| <= (0.5 + 2^-15)
+// steps, plus the decoded value's rounding to float (2^-24 relative).
+double rgbe_bound(const glm::vec4& pixel, float value) {
+  const float largest = std::max({pixel.r, pixel.g, pixel.b});
+  if (largest < 1.0e-32f) return 0.0;  // stored as exact zero
+  int e = 0;
+  (void)std::frexp(largest, &e);
+  const double step = std::ldexp(1.0, e - 8);
+  return (0.5 + std::ldexp(1.0, -15)) * step + std::ldexp(std::fabs(double{value}), -24);
+}
+
+TEST(ImageIo, HdrRoundTripIsWithinTheRgbeBound) {
+  const std::string dir = test_dir();
+  // Widths 40 (run-length encoded scan lines) and 5 (flat ones: RLE needs 8+).
+  for (const int width : {40, 5}) {
+    Image image(width, 6);
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const float scale = std::pow(10.0f, static_cast<float>(y) - 2.0f);  // 0.01 .. 1000
+        image.at(x, y) = glm::vec4(scale * (1.0f + 0.37f * static_cast<float>(x)),
+                                   scale * 0.5f * static_cast<float>(x % 3), scale * 0.001f, 1.0f);
+      }
+    }
+    image.at(0, 0) = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    image.at(1, 0) = glm::vec4(3.0e4f, 3.0e4f, 3.0e4f, 1.0f);  // a run in RLE files
+    image.at(2, 0) = glm::vec4(3.0e4f, 3.0e4f, 3.0e4f, 1.0f);
+    image.at(3, 0) = glm::vec4(3.0e4f, 3.0e4f, 3.0e4f, 1.0f);
+    const std::string path = dir + "/sky" + std::to_string(width) + ".hdr";
+    const Status written = write_hdr(path, image);
+    ASSERT_TRUE(written.ok()) << written.message();
+    const Result<Image> read = read_hdr(path);
+    ASSERT_TRUE(read.ok()) << read.message();
+    ASSERT_EQ(read->width, width);
+    ASSERT_EQ(read->height, 6);
+    double worst = 0.0;  // the largest error as a fraction of its bound
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const glm::vec4& want = image.at(x, y);
+        const glm::vec4& got = read->at(x, y);
+        EXPECT_EQ(got.a, 1.0f);
+        for (int c = 0; c < 3; ++c) {
+          const double bound = rgbe_bound(want, want[c]);
+          const double error = std::fabs(double{got[c]} - want[c]);
+          EXPECT_LE(error, bound) << "pixel " << x << "," << y << " channel " << c;
+          if (bound > 0.0) worst = std::max(worst, error / bound);
+        }
+      }
+    }
+    EXPECT_EQ(read->at(0, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    // The bound is not loose: some channel comes close to it.
+    EXPECT_GT(worst, 0.5) << "width " << width;
+  }
+}
+
+TEST(ImageIo, HdrWritesWhatRgbeCannotHoldAsZeroOrTheLargest) {
+  const std::string dir = test_dir();
+  Image image(4, 1);
+  image.at(0, 0) = glm::vec4(-1.0f, 2.0f, std::nanf(""), 1.0f);
+  image.at(1, 0) = glm::vec4(std::numeric_limits<float>::infinity(), 1.0f, 1.0f, 1.0f);
+  image.at(2, 0) = glm::vec4(4.0f, 4.0f, 4.0f, 0.0f);  // no ray
+  image.at(3, 0) = glm::vec4(std::numeric_limits<float>::max(), 0.0f, 0.0f, 1.0f);
+  ASSERT_TRUE(write_hdr(dir + "/a.hdr", image).ok());
+  const Result<Image> read = read_hdr(dir + "/a.hdr");
+  ASSERT_TRUE(read.ok()) << read.message();
+  EXPECT_LT(read->at(0, 0).r, 0.01f);  // half a step of 2 at most
+  EXPECT_NEAR(read->at(0, 0).g, 2.0f, 2.0f / 256.0f);
+  EXPECT_LT(read->at(0, 0).b, 0.01f);
+  // Infinity is written as 0, which decodes to half a step: the pixel's largest is
+  // 1 = 0.5 * 2^1, so e = 1 and the step is 2^1 / 256.
+  EXPECT_EQ(read->at(1, 0).r, 0.5f * 2.0f / 256.0f);
+  EXPECT_NEAR(read->at(1, 0).g, 1.0f, 1.0f / 256.0f);
+  EXPECT_EQ(read->at(2, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  EXPECT_NEAR(read->at(3, 0).r / kRgbeLargest, 1.0, 1.0 / 256.0);
+}
+
+TEST(ImageIo, HdrHonoursTheExposureLine) {
+  const std::string dir = test_dir();
+  Image image(2, 1);
+  image.at(0, 0) = glm::vec4(8.0f, 4.0f, 2.0f, 1.0f);  // exact in RGBE but for the half step
+  image.at(1, 0) = glm::vec4(1.0f, 1.0f, 1.0f, 1.0f);
+  ASSERT_TRUE(write_hdr(dir + "/one.hdr", image).ok());
+  std::vector<std::uint8_t> bytes = file_bytes(dir + "/one.hdr");
+  std::string text(bytes.begin(), bytes.end());
+  const size_t line = text.find("EXPOSURE=");
+  ASSERT_NE(line, std::string::npos);
+  text.replace(line, text.find('\n', line) - line, "EXPOSURE=2\nEXPOSURE=0.25");
+  write_bytes(dir + "/half.hdr", text);
+  const Result<Image> one = read_hdr(dir + "/one.hdr");
+  const Result<Image> scaled = read_hdr(dir + "/half.hdr");
+  ASSERT_TRUE(one.ok()) << one.message();
+  ASSERT_TRUE(scaled.ok()) << scaled.message();
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(scaled->at(0, 0)[c], one->at(0, 0)[c] * 2.0f);  // divided by 2 * 0.25
+  }
+}
+
+TEST(ImageIo, RejectsBadHdr) {
+  const std::string dir = test_dir();
+  ASSERT_TRUE(write_hdr(dir + "/whole.hdr", test_image(16, 4)).ok());
+  const std::vector<std::uint8_t> whole_bytes = file_bytes(dir + "/whole.hdr");
+  const std::string whole(whole_bytes.begin(), whole_bytes.end());
+  const size_t data = whole.find("+X 16\n") + 6;
+  ASSERT_LT(data, whole.size());
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = whole;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  write_bytes(dir + "/magic.hdr", "PF\n1 1\n-1.0\n" + std::string(12, '\0'));
+  write_bytes(dir + "/xyze.hdr", replaced("32-bit_rle_rgbe", "32-bit_rle_xyze"));
+  write_bytes(dir + "/flipped.hdr", replaced("-Y 4 +X 16", "+Y 4 +X 16"));
+  write_bytes(dir + "/exposure.hdr", replaced("EXPOSURE=          1.0", "EXPOSURE=-1.0"));
+  write_bytes(dir + "/header.hdr", whole.substr(0, 30));
+  write_bytes(dir + "/cut.hdr", whole.substr(0, whole.size() - 1));
+  write_bytes(dir + "/nodata.hdr", whole.substr(0, data));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"magic", "#?"},
+      {"xyze", "FORMAT=32-bit_rle_xyze"},
+      {"flipped", "orientation"},
+      {"exposure", "exposure"},
+      {"header", "header has no end"},
+      {"cut", "the file ends in scan line 4 of 4"},
+      {"nodata", "the file ends in scan line 1 of 4"}};
+  for (const auto& [name, why] : cases) {
+    const std::string path = dir + "/" + name + ".hdr";
+    const Result<Image> read = read_hdr(path);
+    ASSERT_FALSE(read.ok()) << name;
+    EXPECT_NE(read.message().find(path), std::string::npos) << read.message();
+    EXPECT_NE(read.message().find("not a valid Radiance HDR file"), std::string::npos)
+        << read.message();
+    EXPECT_NE(read.message().find(why), std::string::npos) << read.message();
+  }
+}
+
+TEST(ImageIo, ReadImageDecodesPngToDisplayLinearValues) {
+  const std::string dir = test_dir();
+  Srgb8Image png(3, 1, 4);
+  const std::uint8_t values[] = {0, 10, 128, 255, 255, 188, 7, 128, 40, 41, 42, 0};
+  std::copy(std::begin(values), std::end(values), png.pixels.begin());
+  ASSERT_TRUE(write_png(dir + "/a.png", png).ok());
+  const Result<Image> read = read_image(dir + "/a.png");
+  ASSERT_TRUE(read.ok()) << read.message();
+  ASSERT_EQ(read->width, 3);
+  for (int x = 0; x < 3; ++x) {
+    for (int c = 0; c < 3; ++c) {
+      const std::uint8_t v = values[x * 4 + c];
+      EXPECT_FLOAT_EQ(read->at(x, 0)[c], static_cast<float>(srgb_decode(v / 255.0)));
+      EXPECT_EQ(to_srgb8(read->at(x, 0)[c]), v);  // the curve inverts the encoding
+    }
+    EXPECT_FLOAT_EQ(read->at(x, 0).a, static_cast<float>(values[x * 4 + 3] / 255.0));
+  }
+  EXPECT_EQ(read->at(0, 0).r, 0.0f);
+  EXPECT_EQ(read->at(1, 0).r, 1.0f);
+
+  ASSERT_TRUE(write_pfm(dir + "/b.pfm", test_image(2, 2)).ok());
+  const Result<Image> pfm = read_image(dir + "/b.PFM");
+  ASSERT_FALSE(pfm.ok());  // a missing file, named
+  EXPECT_NE(pfm.message().find("b.PFM"), std::string::npos) << pfm.message();
+  EXPECT_TRUE(read_image(dir + "/b.pfm").ok());
+  const Result<Image> unknown = read_image(dir + "/b.jpg");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.message().find(".exr"), std::string::npos) << unknown.message();
 }
 
 }  // namespace

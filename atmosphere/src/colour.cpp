@@ -112,6 +112,11 @@ double srgb_encode(double linear) {
   return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
 }
 
+double srgb_decode(double encoded) {
+  const double v = std::clamp(encoded, 0.0, 1.0);
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
 std::uint8_t to_srgb8(double linear) {
   return static_cast<std::uint8_t>(std::lround(srgb_encode(linear) * 255.0));
 }

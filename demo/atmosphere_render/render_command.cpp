@@ -326,8 +326,8 @@ int run_render(CLI::App& app, RenderArgs& args) {
   // The output name, then the atmosphere.
   if (!atmosphere::has_image_file_extension(args.output)) {
     return usage("-o: '" + args.output + "' has an unknown image file extension; valid: " +
-                 join(atmosphere::image_file_extensions()) + " (PNG: tone-mapped sRGB, " +
-                 "PFM: linear sRGB floats)");
+                 join(atmosphere::image_file_extensions()) + " (PNG: tone-mapped sRGB; " +
+                 "PFM, EXR, HDR: linear sRGB floats)");
   }
   auto params = load_atmosphere(args.atmosphere);
   if (!params) return usage(params.message());
@@ -458,8 +458,8 @@ Command add_render_command(CLI::App& parent) {
                   "Number of wavelengths, uniform over 360-830 nm (spectral backends; "
                   "default: the backend's, 48 for the reference, 16 for its path tracer)");
   app->add_option("-o,--output", args->output,
-                  "Output file: .png (tone-mapped sRGB, 8-bit) or .pfm (linear sRGB, cd m^-2, "
-                  "32-bit float)")
+                  "Output file: .png (tone-mapped sRGB, 8-bit), or linear sRGB in cd m^-2: "
+                  ".pfm or .exr (32-bit float), .hdr (Radiance RGBE)")
       ->capture_default_str();
   const std::string scene_group = "Scene and fog";
   app->add_option("--scene", args->scene,

@@ -43,5 +43,8 @@ glm::dvec3 tone_map(const glm::dvec3& linear_srgb, double exposure);
 // The sRGB transfer function (linear [0,1] -> encoded [0,1]) and 8-bit rounding.
 double srgb_encode(double linear);
 std::uint8_t to_srgb8(double linear);
+// The inverse transfer function (encoded [0,1] -> linear [0,1], clamped), as a
+// display reads an sRGB file: srgb_decode(srgb_encode(x)) == x within rounding.
+double srgb_decode(double encoded);
 
 }  // namespace atmosphere

@@ -1,6 +1,8 @@
-// Image files: PNG (tone-mapped sRGB, 8 bits per channel, via stb) and PFM
-// (linear float RGB, the standard Portable Float Map layout). Part of the headless
-// library (atmosphere::headless).
+// Image files: PNG (tone-mapped sRGB, 8 bits per channel, via stb), and the linear
+// float formats PFM (the standard Portable Float Map layout), OpenEXR (.exr, 32-bit
+// float, via the OpenEXR library) and Radiance RGBE (.hdr, shared-exponent 8-bit
+// mantissas). The linear formats hold linear sRGB values in cd m^-2 (the Image's
+// units). Part of the headless library (atmosphere::headless).
 //
 // Every write is atomic: the bytes go to a temporary file in the destination's
 // directory, which is then renamed over the destination. A failed write leaves
@@ -68,13 +70,57 @@ Status write_pfm(const std::string& path, const Image& image);
 // Reads a colour ("PF") or grey ("Pf") PFM of either byte order; alpha is 1.
 Result<Image> read_pfm(const std::string& path);
 
+// OpenEXR (scan lines, ZIP compression, lossless) of the linear RGB values as
+// 32-bit floats, bit for bit, in channels R, G, B, plus A when any pixel has alpha
+// < 1 (a fisheye's corners, a cubemap cross's empty squares); pixels with alpha 0
+// are written as 0 in every channel. The camera's alpha is a 0/1 ray mask, for
+// which EXR's premultiplied convention and straight alpha agree. The header
+// carries the sRGB (Rec. 709) primaries and D65 white as `chromaticities` and
+// whiteLuminance 1 (an RGB value of (1,1,1) is 1 cd m^-2).
+Status write_exr(const std::string& path, const Image& image);
+// Reads an OpenEXR file's first part (scan lines or tiles, any compression):
+// channels R, G, B or Y (grey), with an optional A, each half or float and not
+// subsampled; other channels (layers such as Z) are ignored. Alpha is 1 without
+// an A channel. Anything else (no R, G, B or Y; unsigned-int or subsampled
+// channels; deep data; a damaged or truncated file) is an error naming the file.
+Result<Image> read_exr(const std::string& path);
+
+// The largest value a Radiance RGBE pixel can hold in this writer (the shared
+// exponent byte is at most 255, i.e. values below 2^127).
+constexpr float kRgbeLargest = 1.0e38f;
+// Radiance RGBE (.hdr, "#?RADIANCE", FORMAT=32-bit_rle_rgbe, run-length encoded
+// scan lines, rows top to bottom, via stb_image_write). RGBE stores non-negative
+// values only: each pixel keeps 8-bit mantissas under the exponent of its largest
+// channel, so a channel's error is at most half of 2^e / 256 where 2^(e-1) <=
+// max(r, g, b) < 2^e (1/256 of the pixel's largest channel; plus float rounding)
+// as read_hdr decodes.
+// Negative values and non-finite values are written as 0, values above
+// kRgbeLargest as kRgbeLargest; pixels with alpha 0 are written as 0 (the format
+// has no alpha).
+Status write_hdr(const std::string& path, const Image& image);
+// Reads a Radiance RGBE file (new-style run-length encoded or flat scan lines, the
+// standard "-Y H +X W" orientation), divides by the product of its EXPOSURE
+// lines, and decodes each mantissa m at the centre of its interval, (m + 0.5) *
+// 2^(e - 136), as Radiance does; alpha is 1. Written by hand rather than with
+// stb_image, which reads a truncated file as zeros instead of failing. XYZE files,
+// other orientations, old-style run lengths and damaged or truncated files are
+// errors naming the file.
+Result<Image> read_hdr(const std::string& path);
+
+// Reads by extension (case-insensitive): .pfm, .exr and .hdr as their linear
+// values (cd m^-2); .png as display-linear values in [0, 1] (the inverse sRGB
+// curve of each 8-bit value) with its alpha: a PNG carries tone-mapped display
+// values, not radiance, so they cannot be compared with a float image's values.
+Result<Image> read_image(const std::string& path);
+
 // The file types write_image knows, as lower-case extensions with the dot:
-// ".png", ".pfm".
+// ".png", ".pfm", ".exr", ".hdr".
 const std::vector<std::string>& image_file_extensions();
 // Whether `path` ends in one of image_file_extensions() (case-insensitive).
 bool has_image_file_extension(const std::string& path);
 // Writes by extension (case-insensitive): .png as write_png(path, image,
-// exposure), .pfm as write_pfm; any other name is an error naming the valid ones.
+// exposure), .pfm as write_pfm, .exr as write_exr, .hdr as write_hdr; any other
+// name is an error naming the valid ones.
 Status write_image(const std::string& path, const Image& image, double exposure = kDefaultExposure);
 
 // Writes `bytes` to `path` atomically (temporary file in the same directory, then

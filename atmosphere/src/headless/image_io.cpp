@@ -1,6 +1,8 @@
 // Image files: PNG through stb (the implementations are compiled here, static, so
-// they cannot clash with another copy of stb in a program) and PFM by hand. Every
-// write goes through write_file_atomically().
+// they cannot clash with another copy of stb in a program), PFM by hand, and the
+// dispatch by extension. OpenEXR is in image_io_exr.cpp, Radiance RGBE in
+// image_io_hdr.cpp (whose encoder is stb's, reached through encode_rgbe_file
+// below). Every write goes through write_file_atomically().
 #include "atmosphere/image_io.h"
 
 #include <fcntl.h>
@@ -35,11 +37,71 @@
 #include <stb_image.h>
 #pragma GCC diagnostic pop
 
+#include "headless/image_io_internal.h"
+
 namespace atmosphere {
 namespace {
 
-// The largest image side accepted when reading (guards against absurd headers).
-constexpr long kMaxSide = 1 << 16;
+// stb's write callback: appends to the std::vector<std::uint8_t> in `context`.
+// Not inlined: inlined into stb's encoders with their constant sizes, GCC 12
+// reports a false -Wstringop-overflow.
+__attribute__((noinline)) void append_to_bytes(void* context, void* data, int size) {
+  if (size <= 0) return;
+  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+  const auto* begin = static_cast<const std::uint8_t*>(data);
+  out->insert(out->end(), begin, begin + size);
+}
+
+}  // namespace
+
+namespace image_io_detail {
+
+Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Error{"cannot read '" + path + "': " + std::strerror(errno)};
+  }
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  if (in.bad()) return Error{"cannot read '" + path + "': read error"};
+  return bytes;
+}
+
+Status check_image(const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0) {
+    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(image.width) +
+                 "x" + std::to_string(image.height) + ")"};
+  }
+  const size_t need = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
+  if (image.pixels.size() != need) {
+    return Error{"cannot write '" + path + "': the image holds " +
+                 std::to_string(image.pixels.size()) + " values where " +
+                 std::to_string(image.width) + "x" + std::to_string(image.height) + " needs " +
+                 std::to_string(need)};
+  }
+  return Status::ok_status();
+}
+
+bool has_transparency(const Image& image) {
+  return std::any_of(image.pixels.begin(), image.pixels.end(),
+                     [](const glm::vec4& p) { return !(p.a >= 1.0f); });
+}
+
+std::vector<std::uint8_t> encode_rgbe_file(int width, int height, const std::vector<float>& rgb) {
+  std::vector<std::uint8_t> bytes;
+  if (rgb.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 3) return bytes;
+  if (stbi_write_hdr_to_func(append_to_bytes, &bytes, width, height, 3, rgb.data()) == 0)
+    bytes.clear();
+  return bytes;
+}
+
+}  // namespace image_io_detail
+
+namespace {
+
+using image_io_detail::check_image;
+using image_io_detail::kMaxSide;
+using image_io_detail::read_whole_file;
 
 std::string errno_text(int error) { return std::strerror(error); }
 
@@ -74,28 +136,21 @@ std::string extension_list() {
   return list;
 }
 
-Status check_image(const std::string& path, int width, int height, size_t have, size_t need) {
-  if (width <= 0 || height <= 0) {
-    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(width) + "x" +
-                 std::to_string(height) + ")"};
+// The 8-bit image's size check (check_image is for float images).
+Status check_srgb8_size(const std::string& path, const Srgb8Image& image) {
+  const size_t need = static_cast<size_t>(image.width) * static_cast<size_t>(image.height) *
+                      static_cast<size_t>(image.channels);
+  if (image.width <= 0 || image.height <= 0) {
+    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(image.width) +
+                 "x" + std::to_string(image.height) + ")"};
   }
-  if (have != need) {
-    return Error{"cannot write '" + path + "': the image holds " + std::to_string(have) +
-                 " values where " + std::to_string(width) + "x" + std::to_string(height) +
-                 " needs " + std::to_string(need)};
+  if (image.pixels.size() != need) {
+    return Error{"cannot write '" + path + "': the image holds " +
+                 std::to_string(image.pixels.size()) + " values where " +
+                 std::to_string(image.width) + "x" + std::to_string(image.height) + " needs " +
+                 std::to_string(need)};
   }
   return Status::ok_status();
-}
-
-Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{"cannot read '" + path + "': " + errno_text(errno)};
-  }
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
-  if (in.bad()) return Error{"cannot read '" + path + "': read error"};
-  return bytes;
 }
 
 void append_float_le(std::vector<std::uint8_t>& out, float value) {
@@ -128,7 +183,7 @@ std::uint8_t encode_alpha(float alpha) {
 }  // namespace
 
 const std::vector<std::string>& image_file_extensions() {
-  static const std::vector<std::string> extensions = {".png", ".pfm"};
+  static const std::vector<std::string> extensions = {".png", ".pfm", ".exr", ".hdr"};
   return extensions;
 }
 
@@ -218,17 +273,10 @@ Status write_png(const std::string& path, const Srgb8Image& image) {
     return Error{"cannot write '" + path + "': a PNG has 1 to 4 channels, not " +
                  std::to_string(image.channels)};
   }
-  const Status ok = check_image(
-      path, image.width, image.height, image.pixels.size(),
-      static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * image.channels);
+  const Status ok = check_srgb8_size(path, image);
   if (!ok) return ok;
   std::vector<std::uint8_t> bytes;
-  auto sink = [](void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-    const auto* begin = static_cast<const std::uint8_t*>(data);
-    out->insert(out->end(), begin, begin + size);
-  };
-  if (stbi_write_png_to_func(sink, &bytes, image.width, image.height, image.channels,
+  if (stbi_write_png_to_func(append_to_bytes, &bytes, image.width, image.height, image.channels,
                              image.pixels.data(), image.width * image.channels) == 0) {
     return Error{"cannot write '" + path + "': PNG encoding failed"};
   }
@@ -237,9 +285,7 @@ Status write_png(const std::string& path, const Srgb8Image& image) {
 
 Status write_png(const std::string& path, const Image& image, double exposure,
                  PngChannels channels) {
-  const Status ok =
-      check_image(path, image.width, image.height, image.pixels.size(),
-                  static_cast<size_t>(image.width) * static_cast<size_t>(image.height));
+  const Status ok = check_image(path, image);
   if (!ok) return ok;
   if (!std::isfinite(exposure) || exposure <= 0.0) {
     return Error{"cannot write '" + path + "': exposure must be finite and > 0, not " +
@@ -249,9 +295,7 @@ Status write_png(const std::string& path, const Image& image, double exposure,
   if (channels == PngChannels::kRgb) {
     count = 3;
   } else if (channels == PngChannels::kAuto) {
-    const bool any_transparent = std::any_of(image.pixels.begin(), image.pixels.end(),
-                                             [](const glm::vec4& p) { return !(p.a >= 1.0f); });
-    count = any_transparent ? 4 : 3;
+    count = image_io_detail::has_transparency(image) ? 4 : 3;
   }
   return write_png(path, encode_srgb8(image, exposure, count));
 }
@@ -285,9 +329,7 @@ Result<Srgb8Image> read_png(const std::string& path, int channels) {
 }
 
 Status write_pfm(const std::string& path, const Image& image) {
-  const Status ok =
-      check_image(path, image.width, image.height, image.pixels.size(),
-                  static_cast<size_t>(image.width) * static_cast<size_t>(image.height));
+  const Status ok = check_image(path, image);
   if (!ok) return ok;
   const std::string header =
       "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
@@ -379,12 +421,42 @@ Status write_image(const std::string& path, const Image& image, double exposure)
   const std::string ext = lower_extension(path);
   if (ext == ".png") return write_png(path, image, exposure);
   if (ext == ".pfm") return write_pfm(path, image);
+  if (ext == ".exr") return write_exr(path, image);
+  if (ext == ".hdr") return write_hdr(path, image);
   if (ext.empty()) {
     return Error{"cannot write '" + path +
                  "': the name has no image file extension; valid: " + extension_list()};
   }
   return Error{"cannot write '" + path + "': unknown image file extension '" + ext +
                "'; valid extensions: " + extension_list()};
+}
+
+Result<Image> read_png_linear(const std::string& path) {
+  auto png = read_png(path, 4);
+  if (!png) return Error{png.message()};
+  Image image(png->width, png->height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = png->at(x, y);
+      image.at(x, y) = glm::vec4(static_cast<float>(srgb_decode(p[0] / 255.0)),
+                                 static_cast<float>(srgb_decode(p[1] / 255.0)),
+                                 static_cast<float>(srgb_decode(p[2] / 255.0)),
+                                 static_cast<float>(p[3] / 255.0));
+    }
+  }
+  return image;
+}
+
+Result<Image> read_image(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".png") return read_png_linear(path);
+  if (ext == ".pfm") return read_pfm(path);
+  if (ext == ".exr") return read_exr(path);
+  if (ext == ".hdr") return read_hdr(path);
+  return Error{"cannot read '" + path + "': " +
+               (ext.empty() ? std::string("the name has no image file extension")
+                            : "unknown image file extension '" + ext + "'") +
+               "; valid: " + extension_list()};
 }
 
 }  // namespace atmosphere

@@ -1,0 +1,33 @@
+// Helpers shared by the image file formats of the headless library (image_io.cpp,
+// image_io_exr.cpp, image_io_hdr.cpp). Not installed.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "atmosphere/image.h"
+#include "atmosphere/result.h"
+
+namespace atmosphere::image_io_detail {
+
+// The largest image side accepted when reading (guards against absurd headers).
+constexpr long kMaxSide = 1 << 16;
+
+// The whole file, or an error naming it.
+Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path);
+
+// An error naming `path` unless the image is non-empty and holds width * height
+// pixels.
+Status check_image(const std::string& path, const Image& image);
+
+// Whether any pixel has alpha < 1 (or NaN): such an image needs an alpha channel.
+bool has_transparency(const Image& image);
+
+// Radiance RGBE file bytes (stb_image_write's encoder, compiled in image_io.cpp)
+// of `rgb`: width * height * 3 floats, rows top to bottom, each value finite and
+// in [0, kRgbeLargest]. Empty on failure.
+std::vector<std::uint8_t> encode_rgbe_file(int width, int height, const std::vector<float>& rgb);
+
+}  // namespace atmosphere::image_io_detail
