@@ -4,6 +4,8 @@
 // Application 30(1), 2005, Table 1), and the image statistics.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "atmosphere/colour.h"
 #include "atmosphere/image_compare.h"
 
@@ -110,6 +112,50 @@ TEST(CompareImages, SkipsPixelsWithoutRaysAndCountsMismatches) {
   EXPECT_EQ(d.pixels, 1);
   EXPECT_EQ(d.alpha_mismatches, 1);
   EXPECT_EQ(d.max_relative_luminance_error, 0.0);
+  // The other way round: the reference's ray pixel where the test has none is a
+  // mismatch, not a colour error.
+  const ImageDifference r = compare_images(a, b);
+  EXPECT_EQ(r.pixels, 1);
+  EXPECT_EQ(r.alpha_mismatches, 1);
+  EXPECT_EQ(r.max_relative_luminance_error, 0.0);
+  EXPECT_EQ(r.max_delta_e2000, 0.0);
+}
+
+TEST(CompareImages, DisplayValuesAreComparedAsTheyAre) {
+  // Display values (a decoded PNG): the colour difference sees them without a
+  // tone map, so it is the CIEDE2000 of the two colours' L*a*b* directly.
+  Image a(1, 1);
+  a.pixels[0] = glm::vec4(0.2f, 0.3f, 0.5f, 1.0f);
+  Image b(1, 1);
+  b.pixels[0] = glm::vec4(0.25f, 0.3f, 0.45f, 1.0f);
+  CompareOptions display;
+  display.display_values = true;
+  const ImageDifference d = compare_images(b, a, display);
+  const glm::dvec3 white = d65_white_xyz();
+  const double expected = ciede2000(xyz_to_lab(linear_srgb_to_xyz(glm::dvec3(a.pixels[0])), white),
+                                    xyz_to_lab(linear_srgb_to_xyz(glm::dvec3(b.pixels[0])), white));
+  EXPECT_NEAR(d.max_delta_e2000, expected, 1e-9);
+  EXPECT_EQ(d.exposure, 0.0);
+  // As radiance the same numbers are tone-mapped first (at ln 2 / mean Y).
+  const ImageDifference radiance = compare_images(b, a);
+  const double e = std::log(2.0) / luminance_of_linear_srgb(glm::dvec3(a.pixels[0]));
+  const auto mapped_lab = [&](const glm::vec4& p) {
+    return xyz_to_lab(linear_srgb_to_xyz(tone_map(glm::dvec3(p), e)), white);
+  };
+  EXPECT_NEAR(radiance.exposure, e, 1e-9 * e);
+  EXPECT_NEAR(radiance.max_delta_e2000, ciede2000(mapped_lab(a.pixels[0]), mapped_lab(b.pixels[0])),
+              1e-9);
+  EXPECT_GT(std::abs(radiance.max_delta_e2000 - expected), 0.05);
+  EXPECT_NEAR(d.max_relative_luminance_error,
+              relative_luminance_error(glm::dvec3(b.pixels[0]), glm::dvec3(a.pixels[0]), 1e-2),
+              1e-12);
+}
+
+TEST(RelativeLuminanceError, UsesTheFloorAndFlagsNonFiniteValues) {
+  EXPECT_NEAR(relative_luminance_error(glm::dvec3(1.1), glm::dvec3(1.0), 1e-2), 0.1, 1e-6);
+  // Below the floor the difference is relative to the floor.
+  EXPECT_NEAR(relative_luminance_error(glm::dvec3(0.002), glm::dvec3(0.001), 1e-2), 0.1, 1e-6);
+  EXPECT_EQ(relative_luminance_error(glm::dvec3(NAN), glm::dvec3(1.0), 1e-2), 1e30);
 }
 
 TEST(Quantile, NearestRank) {

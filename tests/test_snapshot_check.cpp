@@ -1,6 +1,6 @@
 // The snapshot check of atmosphere-render (demo/atmosphere_render/snapshot_check.h):
-// thresholds parsed strictly from text and JSON; a check against float (PFM) and
-// PNG goldens passes on its own golden, fails a changed image with the documented
+// thresholds parsed strictly from text and JSON; a check against float (PFM, EXR,
+// HDR) and PNG goldens passes on its own golden, fails a changed image with the documented
 // failure lines and writes the actual and diff images (the diff's colour scale as
 // documented), reports a missing golden and a size mismatch; the text and JSON
 // reports; and the derivation of the default thresholds: noise at ten times the
@@ -216,7 +216,7 @@ TEST_F(SnapshotCheck, FailureImagePathsAreBesideTheGolden) {
 
 TEST_F(SnapshotCheck, PassesOnItsOwnGoldenInEachFormat) {
   const Image image = sky();
-  for (const char* name : {"a.pfm", "a.png"}) {
+  for (const char* name : {"a.pfm", "a.png", "a.exr", "a.hdr"}) {
     ASSERT_TRUE(update_snapshot(image, path(name)).ok());
     const SnapshotOutcome o = check_snapshot("a", image, path(name), {});
     EXPECT_TRUE(o.passed()) << name << ": " << snapshot_report_text({o}, {});
@@ -225,12 +225,14 @@ TEST_F(SnapshotCheck, PassesOnItsOwnGoldenInEachFormat) {
     EXPECT_EQ(o.difference.max_relative_luminance_error, 0.0) << name;
     EXPECT_EQ(o.difference.max_delta_e2000, 0.0) << name;
     EXPECT_EQ(o.difference.alpha_mismatches, 0) << name;
-    // A PFM has no alpha: every pixel is compared; a PNG keeps the corners out.
-    EXPECT_EQ(o.difference.pixels, std::string(name) == "a.png" ? 24 * 16 - 4 : 24 * 16);
+    // PFM and HDR have no alpha: every pixel is compared; PNG and EXR keep the
+    // corners out.
+    const bool mask = std::string(name) == "a.png" || std::string(name) == "a.exr";
+    EXPECT_EQ(o.difference.pixels, mask ? 24 * 16 - 4 : 24 * 16) << name;
     EXPECT_TRUE(o.actual_path.empty());
     EXPECT_TRUE(o.diff_path.empty());
   }
-  EXPECT_EQ(entries(), (Names{"a.pfm", "a.png"}));
+  EXPECT_EQ(entries(), (Names{"a.exr", "a.hdr", "a.pfm", "a.png"}));
 }
 
 TEST_F(SnapshotCheck, ChangedImageFailsAndWritesTheActualAndTheDiff) {
@@ -519,9 +521,10 @@ Image with_noise(const Image& image, double amplitude, unsigned seed) {
 TEST_F(SnapshotCheck, NoiseTenTimesTheGoldenTestsBoundPassesTheDefaults) {
   // The golden tests (tests/support/golden.h) allow 1e-3 relative on 99.5% of the
   // pixels between platforms; here every channel of every pixel moves by up to
-  // 3e-3, which also rounds a few percent of the PNG's 8-bit values one step.
+  // 3e-3, which also rounds a few percent of the PNG's 8-bit values (and of the
+  // HDR's shared-exponent mantissas) one step.
   const Image image = sky(64, 48);
-  for (const char* name : {"n.pfm", "n.png"}) {
+  for (const char* name : {"n.pfm", "n.png", "n.exr", "n.hdr"}) {
     ASSERT_TRUE(update_snapshot(image, path(name)).ok());
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const SnapshotOutcome o = check_snapshot("n", with_noise(image, 3e-3, seed), path(name), {});
@@ -540,10 +543,7 @@ TEST(SnapshotQuantisation, OneEightBitStepCostsWhatTheDocsSay) {
   // the worst cases: 6.1% (at the floor, code 26), 1.7% at codes >= 128, and a
   // CIEDE2000 of 1.22 (one channel of a dark grey).
   const double floor = atmosphere::CompareOptions{}.luminance_floor;
-  const auto decode = [](int code) {  // TODO(hdr merge): atmosphere::srgb_decode
-    const double x = code / 255.0;
-    return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
-  };
+  const auto decode = [](int code) { return atmosphere::srgb_decode(code / 255.0); };
   const glm::dvec3 white = atmosphere::d65_white_xyz();
   const auto lab = [&](const glm::dvec3& rgb) {
     return atmosphere::xyz_to_lab(atmosphere::linear_srgb_to_xyz(rgb), white);

@@ -134,7 +134,7 @@ ImageDifference compare_images(const Image& test, const Image& reference,
     const glm::vec4& r = reference.pixels[i];
     const glm::vec4& t = test.pixels[i];
     if ((r.w > 0.0f) != (t.w > 0.0f)) ++out.alpha_mismatches;
-    if (r.w <= 0.0f) continue;
+    if (r.w <= 0.0f || t.w <= 0.0f) continue;
     const glm::dvec3 rgb_r(r);
     const glm::dvec3 rgb_t(t);
     relative.push_back(relative_luminance_error(rgb_t, rgb_r, options.luminance_floor));

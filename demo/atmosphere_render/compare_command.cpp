@@ -92,10 +92,10 @@ int run_compare(CLI::App& app, const CompareArgs& args) {
 
 Command add_compare_command(CLI::App& parent) {
   auto args = std::make_shared<CompareArgs>();
-  CLI::App* app = parent.add_subcommand(
-      "compare",
-      "Compare two images (PNG, PFM) with the snapshot check's statistics: exit 0 when the "
-      "thresholds hold, 3 when the images differ");
+  CLI::App* app = parent.add_subcommand("compare",
+                                        "Compare two images (PNG, PFM, EXR, HDR) with the snapshot "
+                                        "check's statistics: exit 0 when the "
+                                        "thresholds hold, 3 when the images differ");
   app->add_option("reference", args->reference,
                   "The reference (golden) image: the relative errors are relative to it")
       ->required();

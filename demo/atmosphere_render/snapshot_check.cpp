@@ -303,32 +303,7 @@ std::string snapshot_diff_path(const std::string& golden_path) {
       .string();
 }
 
-Result<Image> read_snapshot_image(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".pfm") return atmosphere::read_pfm(path);
-  if (ext == ".png") {
-    Result<atmosphere::Srgb8Image> png = atmosphere::read_png(path, 4);
-    if (!png) return Error{png.message()};
-    const auto decode = [](std::uint8_t code) {
-      const double v = code / 255.0;
-      return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-    };
-    Image image(png->width, png->height);
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        const std::uint8_t* p = png->at(x, y);
-        image.at(x, y) = glm::vec4(decode(p[0]), decode(p[1]), decode(p[2]), p[3] / 255.0);
-      }
-    }
-    return image;
-  }
-  std::string valid;
-  for (const std::string& e : atmosphere::image_file_extensions()) {
-    valid += (valid.empty() ? "" : ", ") + e;
-  }
-  return Error{"cannot read '" + path + "': unknown image file extension '" + ext +
-               "'; valid: " + valid};
-}
+Result<Image> read_snapshot_image(const std::string& path) { return atmosphere::read_image(path); }
 
 Result<Image> as_stored(const Image& image, const std::string& extension, double png_exposure) {
   const std::string path = temporary_path(extension);

@@ -38,7 +38,7 @@ double relative_luminance_error(const glm::dvec3& test, const glm::dvec3& refere
                                 double luminance_floor);
 
 struct ImageDifference {
-  int pixels = 0;  // compared (alpha > 0 in the reference)
+  int pixels = 0;  // compared (alpha > 0 in both images)
   double mean_relative_luminance_error = 0.0;
   double p99_relative_luminance_error = 0.0;
   double max_relative_luminance_error = 0.0;
@@ -50,9 +50,10 @@ struct ImageDifference {
   int alpha_mismatches = 0;     // pixels where one image has a ray and the other not
 };
 
-// Compares `test` with `reference` (same size; linear sRGB, cd m^-2). Pixels with
-// alpha 0 in the reference are skipped (and counted as mismatches if `test` has
-// alpha > 0 there, or the other way round).
+// Compares `test` with `reference` (same size; linear sRGB, cd m^-2). Only pixels
+// with alpha > 0 in both images are compared; a pixel with a ray in one image and
+// not the other is counted in alpha_mismatches only (its colour is no measure of
+// anything: black, or whatever the image holds outside its camera).
 ImageDifference compare_images(const Image& test, const Image& reference,
                                const CompareOptions& options = {});
 
