@@ -537,37 +537,53 @@ TEST_F(SnapshotCheck, NoiseTenTimesTheGoldenTestsBoundPassesTheDefaults) {
 }
 
 TEST(SnapshotQuantisation, OneEightBitStepCostsWhatTheDocsSay) {
-  // A grey of code v and the grey with some of its channels one code higher, as
-  // display-linear values: the relative luminance error (floor 1e-2, as the check
-  // compares PNGs) and the CIEDE2000 of that step. docs/snapshot_checks.md quotes
-  // the worst cases: 6.1% (at the floor, code 26), 1.7% at codes >= 128, and a
-  // CIEDE2000 of 1.22 (one channel of a dark grey).
+  // A colour of 8-bit codes and the colour with some of its channels one code
+  // higher, as display-linear values: the relative luminance error (floor 1e-2,
+  // as the check compares PNGs) and the CIEDE2000 of that step.
+  // docs/snapshot_checks.md quotes the worst cases over all 2^24 colours: 6.2%
+  // (near the floor), 1.7% where every channel is >= 128, 1.25 CIEDE2000 (the
+  // green channel of a dark grey). Here: the grey axis, where the luminance and
+  // the CIEDE2000 worst cases lie within 0.2% and 0.03, and a coarse grid.
   const double floor = atmosphere::CompareOptions{}.luminance_floor;
   const auto decode = [](int code) { return atmosphere::srgb_decode(code / 255.0); };
   const glm::dvec3 white = atmosphere::d65_white_xyz();
   const auto lab = [&](const glm::dvec3& rgb) {
     return atmosphere::xyz_to_lab(atmosphere::linear_srgb_to_xyz(rgb), white);
   };
-  double worst_rel = 0.0, worst_rel_bright = 0.0, worst_de = 0.0;
-  for (int v = 0; v < 255; ++v) {
-    const glm::dvec3 grey(decode(v));
+  struct Worst {
+    double rel = 0.0, rel_bright = 0.0, de = 0.0;
+  };
+  const auto step_from = [&](int r, int g, int b, Worst& w) {
+    const int code[3] = {r, g, b};
+    const glm::dvec3 c(decode(r), decode(g), decode(b));
     for (int mask = 1; mask < 8; ++mask) {
-      glm::dvec3 step = grey;
-      for (int c = 0; c < 3; ++c) {
-        if (mask & (1 << c)) step[c] = decode(v + 1);
+      glm::dvec3 s = c;
+      for (int i = 0; i < 3; ++i) {
+        if (mask & (1 << i)) s[i] = decode(code[i] + 1);
       }
-      const double e = atmosphere::relative_luminance_error(step, grey, floor);
-      worst_rel = std::max(worst_rel, e);
-      if (v >= 128) worst_rel_bright = std::max(worst_rel_bright, e);
-      worst_de = std::max(worst_de, atmosphere::ciede2000(lab(grey), lab(step)));
+      const double e = atmosphere::relative_luminance_error(s, c, floor);
+      w.rel = std::max(w.rel, e);
+      if (std::min({r, g, b}) >= 128) w.rel_bright = std::max(w.rel_bright, e);
+      w.de = std::max(w.de, atmosphere::ciede2000(lab(c), lab(s)));
+    }
+  };
+  Worst grey;
+  for (int v = 0; v < 255; ++v) step_from(v, v, v, grey);
+  EXPECT_NEAR(grey.rel, 0.061, 0.0005);
+  EXPECT_NEAR(grey.rel_bright, 0.017, 0.0005);
+  EXPECT_NEAR(grey.de, 1.225, 0.0005);
+  Worst grid;
+  for (int r = 0; r < 255; r += 6) {
+    for (int g = 1; g < 255; g += 6) {
+      for (int b = 2; b < 255; b += 6) step_from(r, g, b, grid);
     }
   }
-  EXPECT_NEAR(worst_rel, 0.061, 0.0005);
-  EXPECT_NEAR(worst_rel_bright, 0.017, 0.0005);
-  EXPECT_NEAR(worst_de, 1.225, 0.0005);
-  // The p99 defaults hold one step everywhere but the darkest codes' luminance.
-  EXPECT_GT(SnapshotThresholds{}.p99, worst_rel_bright);
-  EXPECT_GT(SnapshotThresholds{}.p99_de, worst_de);
+  EXPECT_LE(grid.rel, 0.0625);
+  EXPECT_LE(grid.rel_bright, 0.0171);
+  EXPECT_LE(grid.de, 1.2465);
+  // The p99 defaults hold one step everywhere but near the luminance floor.
+  EXPECT_GT(SnapshotThresholds{}.p99, 0.0171);
+  EXPECT_GT(SnapshotThresholds{}.p99_de, 1.2465);
 }
 
 }  // namespace

@@ -42,8 +42,9 @@ constexpr int kExitImagesDiffer = 3;
 // CPU or GPU; the project's golden tests bound it at 1e-3 relative on 99.5% of
 // the pixels) is at most ~0.13% mean and 0.1% p99 relative luminance error; a
 // PNG golden adds its 8-bit rounding, where noise moves a value across a
-// rounding boundary: one code step is up to 1.7% relative luminance at codes >=
-// 128 (6.1% at the luminance floor) and up to 1.22 CIEDE2000 anywhere. The means
+// rounding boundary: one code step is up to 1.7% relative luminance where every
+// channel is >= 128 (6.2% near the luminance floor) and up to 1.25 CIEDE2000
+// (a dark grey's green channel). The means
 // sit 4x above what noise of 3e-3 on every channel gives, the p99s above one
 // PNG step; a 2% change of the Rayleigh scattering, 5% of the aerosols or 1
 // degree of sun azimuth fails them.
