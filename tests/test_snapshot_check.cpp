@@ -305,7 +305,7 @@ TEST_F(SnapshotCheck, DiffColourScale) {
   test.pixels[2] *= glm::vec4(1.015f, 1.015f, 1.015f, 1.0f);
   test.pixels[3] *= glm::vec4(1.04f, 1.04f, 1.04f, 1.0f);
   test.pixels[4].w = 0.0f;
-  const atmosphere::Srgb8Image d = snapshot_diff_image(test, reference, false, 0.01);
+  const atmosphere::Srgb8Image d = snapshot_diff_image(test, reference, 0.01);
   const auto rgb = [&](int x) {
     const std::uint8_t* p = d.at(x, 0);
     return std::vector<int>{p[0], p[1], p[2]};
@@ -320,7 +320,7 @@ TEST_F(SnapshotCheck, DiffColourScale) {
   EXPECT_EQ(rgb(4), (std::vector<int>{255, 0, 255}));
   EXPECT_EQ(rgb(5), (std::vector<int>{0, 0, 96}));
   // A scale of 0 (an exact match demanded): red wherever the error is > 0.
-  const atmosphere::Srgb8Image exact = snapshot_diff_image(test, reference, false, 0.0);
+  const atmosphere::Srgb8Image exact = snapshot_diff_image(test, reference, 0.0);
   EXPECT_EQ(exact.at(0, 0)[0], 0);
   EXPECT_EQ(exact.at(1, 0)[0], 255);
   EXPECT_EQ(exact.at(1, 0)[1], 0);

@@ -44,9 +44,9 @@ int run_compare(CLI::App& app, const CompareArgs& args) {
     return usage("--report and --diff name the same file '" + args.report + "'");
   }
 
-  atmosphere::Result<atmosphere::Image> reference = read_snapshot_image(args.reference);
+  atmosphere::Result<atmosphere::Image> reference = atmosphere::read_image(args.reference);
   if (!reference) return usage("REFERENCE: " + reference.message());
-  atmosphere::Result<atmosphere::Image> test = read_snapshot_image(args.test);
+  atmosphere::Result<atmosphere::Image> test = atmosphere::read_image(args.test);
   if (!test) return usage("TEST: " + test.message());
 
   // A PNG holds display values: a float image compared with one is first made
@@ -69,7 +69,7 @@ int run_compare(CLI::App& app, const CompareArgs& args) {
     if (outcome.size_mismatch) {
       std::cerr << "atmosphere-render compare: note: no diff image: the sizes differ\n";
     } else if (atmosphere::Status s = atmosphere::write_png(
-                   args.diff, snapshot_diff_image(*test, *reference, display, thresholds.p99));
+                   args.diff, snapshot_diff_image(*test, *reference, thresholds.p99));
                !s) {
       status = runtime_error(cmd, "--diff: " + s.message());
     } else {
@@ -96,10 +96,10 @@ Command add_compare_command(CLI::App& parent) {
                                         "Compare two images (PNG, PFM, EXR, HDR) with the snapshot "
                                         "check's statistics: exit 0 when the "
                                         "thresholds hold, 3 when the images differ");
-  app->add_option("reference", args->reference,
+  app->add_option("REFERENCE", args->reference,
                   "The reference (golden) image: the relative errors are relative to it")
       ->required();
-  app->add_option("test", args->test, "The image compared with it")->required();
+  app->add_option("TEST", args->test, "The image compared with it")->required();
   app->add_option("--thresholds", args->thresholds,
                   "What must hold, key=value[,...]: mean, p99 (relative luminance error, a "
                   "fraction or N%), mean_de, p99_de (CIEDE2000), alpha_mismatches (pixels); "

@@ -303,15 +303,13 @@ std::string snapshot_diff_path(const std::string& golden_path) {
       .string();
 }
 
-Result<Image> read_snapshot_image(const std::string& path) { return atmosphere::read_image(path); }
-
 Result<Image> as_stored(const Image& image, const std::string& extension, double png_exposure) {
   const std::string path = temporary_path(extension);
   if (Status s = atmosphere::write_image(path, image, png_exposure); !s) {
     return Error{"cannot prepare the image as a " + extension +
                  " file would hold it: " + s.message()};
   }
-  Result<Image> stored = read_snapshot_image(path);
+  Result<Image> stored = atmosphere::read_image(path);
   remove_stale(path);
   return stored;
 }
@@ -341,8 +339,7 @@ SnapshotOutcome compare_snapshot_images(const std::string& name, const Image& te
 }
 
 atmosphere::Srgb8Image snapshot_diff_image(const Image& test, const Image& reference,
-                                           bool display_values, double scale) {
-  (void)display_values;  // the luminance floor is the same number in either unit
+                                           double scale) {
   const double floor = atmosphere::CompareOptions{}.luminance_floor;
   atmosphere::Srgb8Image diff(reference.width, reference.height, 3);
   const auto code = [](double v) {
@@ -393,7 +390,7 @@ SnapshotOutcome check_snapshot(const std::string& name, const Image& actual,
     out.golden_missing = true;
     out.failures.push_back("no golden image '" + golden_path +
                            "' (run with --update to create it)");
-  } else if (Result<Image> read = read_snapshot_image(golden_path); !read) {
+  } else if (Result<Image> read = atmosphere::read_image(golden_path); !read) {
     out.failures.push_back("the golden cannot be read: " + read.message());
   } else if (Result<Image> as_file = as_stored(actual, lower_extension(golden_path), png_exposure);
              !as_file) {
@@ -425,8 +422,8 @@ SnapshotOutcome check_snapshot(const std::string& name, const Image& actual,
     }
   }
   if (golden && stored && !out.size_mismatch) {
-    const Status written = atmosphere::write_png(
-        diff_path, snapshot_diff_image(*stored, *golden, out.display_values, t.p99));
+    const Status written =
+        atmosphere::write_png(diff_path, snapshot_diff_image(*stored, *golden, t.p99));
     if (written.ok()) {
       out.diff_path = diff_path;
     } else if (out.error.empty()) {

@@ -96,11 +96,6 @@ struct SnapshotOutcome {
 // Whether a file of this name holds display values (a PNG, by the extension,
 // case-insensitive) rather than radiance (.pfm, .exr, .hdr).
 bool holds_display_values(const std::string& path);
-// Reads an image file as the check compares it (by the extension): radiance from
-// .pfm, .exr and .hdr, display-linear values with alpha from .png; an unknown
-// extension is an error naming the valid ones.
-atmosphere::Result<atmosphere::Image> read_snapshot_image(const std::string& path);
-
 // Where a check writes its failure images, beside the golden: dir/NAME.png ->
 // dir/NAME.actual.png and dir/NAME.png.diff.png (dir/NAME.pfm ->
 // dir/NAME.actual.pfm and dir/NAME.pfm.diff.png, so that goldens of one name in
@@ -135,7 +130,8 @@ SnapshotOutcome compare_snapshot_images(const std::string& name, const atmospher
 
 // `image` as a file of `extension`'s format would hold it (".png": tone-mapped
 // at `png_exposure`, 8-bit, read back as display values; ".pfm": no alpha, alpha-0
-// pixels 0; ...): written to a temporary file and read back with read_image.
+// pixels 0; ...): written to a temporary file and read back with
+// atmosphere::read_image, which reads the goldens.
 atmosphere::Result<atmosphere::Image> as_stored(const atmosphere::Image& image,
                                                 const std::string& extension,
                                                 double png_exposure = atmosphere::kDefaultExposure);
@@ -145,9 +141,10 @@ atmosphere::Result<atmosphere::Image> as_stored(const atmosphere::Image& image,
 // (255, 255, 0) at e = scale, to red (255, 0, 0) at 2 scale and above (scale 0:
 // red wherever e > 0); magenta (255, 0, 255) where one image has a view ray and
 // the other not; dark blue (0, 0, 96) where neither has one. Same size required.
+// The luminance floor is CompareOptions' (the same number for radiance and
+// display values).
 atmosphere::Srgb8Image snapshot_diff_image(const atmosphere::Image& test,
-                                           const atmosphere::Image& reference, bool display_values,
-                                           double scale);
+                                           const atmosphere::Image& reference, double scale);
 
 // The reports of a set of outcomes: text (one line per snapshot, the failures
 // under it, a summary line first) and JSON (docs/snapshot_checks.md lists the
