@@ -1,6 +1,7 @@
 # One GoogleTest executable per tests/test_*.cpp file (one file per unit under
 # test). Files named test_gpu_*.cpp need an OSMesa context and get the "gpu" label;
-# files named test_cli_*.cpp drive the atmosphere-render tool and get "cli".
+# files named test_cli_*.cpp drive the tools (atmosphere-render, atmosphere-demo)
+# and get "cli".
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -19,25 +20,29 @@ atmosphere_warnings(atmosphere_test_support)
 
 # Tests that see atmosphere-render's demo scene and camera (its geometry, to
 # know where the scene is in an image); built only with the demo.
-set(ATMOSPHERE_SCENE_TESTS test_demo_scene test_scene_camera test_cli_render)
+set(ATMOSPHERE_SCENE_TESTS test_demo_scene test_scene_camera test_cli_render test_cli_demo)
 
 foreach(source ${ATMOSPHERE_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   list(FIND ATMOSPHERE_SCENE_TESTS ${name} scene_test)
-  if(scene_test GREATER -1 AND NOT TARGET atmosphere_render_scene)
+  if(scene_test GREATER -1 AND NOT TARGET atmosphere_render_support)
     continue()
   endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE atmosphere_test_support GTest::gtest_main)
   if(scene_test GREATER -1)
-    target_link_libraries(${name} PRIVATE atmosphere_render_scene)
+    target_link_libraries(${name} PRIVATE atmosphere_render_support)
   endif()
   target_compile_definitions(${name} PRIVATE
     ATMOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ATMOSPHERE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
-    ATMOSPHERE_RENDER_EXE="$<$<TARGET_EXISTS:atmosphere-render>:$<TARGET_FILE:atmosphere-render>>")
+    ATMOSPHERE_RENDER_EXE="$<$<TARGET_EXISTS:atmosphere-render>:$<TARGET_FILE:atmosphere-render>>"
+    ATMOSPHERE_DEMO_EXE="$<$<TARGET_EXISTS:atmosphere-demo>:$<TARGET_FILE:atmosphere-demo>>")
   if(TARGET atmosphere-render)
     add_dependencies(${name} atmosphere-render)
+  endif()
+  if(name STREQUAL "test_cli_demo" AND TARGET atmosphere-demo)
+    add_dependencies(${name} atmosphere-demo)
   endif()
   atmosphere_warnings(${name})
   set(labels "cpu")

@@ -661,7 +661,7 @@ class Bench {
     // says whether it has per-frame tables).
     clock_->time_ms(frame_of(nudged(base, -1)));
     if (!failed) return Error{failed.message()};
-    const bool tables = report.sky_view_used || report.aerial_volume_used;
+    const bool tables = report.sky_view_used() || report.aerial_volume_used();
     std::vector<double> rebuilt_ms, repeated_ms;
     const auto begin = std::chrono::steady_clock::now();
     if (!tables) {
@@ -682,17 +682,17 @@ class Bench {
       const atmosphere::SkyView view = nudged(base, k);
       rebuilt_ms.push_back(clock_->time_ms(frame_of(view)));
       if (!failed) return Error{failed.message()};
-      if ((report.sky_view_used && !report.sky_view_built) ||
-          (report.aerial_volume_used && !report.aerial_volume_built)) {
+      if ((report.sky_view_used() && !report.sky_view_built()) ||
+          (report.aerial_volume_used() && !report.aerial_volume_built())) {
         return Error{"a nudged frame did not rebuild its per-frame tables (sky-view table " +
-                     std::string(report.sky_view_built ? "rebuilt" : "not rebuilt") +
+                     std::string(report.sky_view_built() ? "rebuilt" : "not rebuilt") +
                      ", aerial-perspective volume " +
-                     (report.aerial_volume_built ? "rebuilt" : "not rebuilt") +
+                     (report.aerial_volume_built() ? "rebuilt" : "not rebuilt") +
                      "): the frame would not include them"};
       }
       repeated_ms.push_back(clock_->time_ms(frame_of(view)));
       if (!failed) return Error{failed.message()};
-      if ((report.sky_view_built || report.aerial_volume_built) && options_.log) {
+      if ((report.sky_view_built() || report.aerial_volume_built()) && options_.log) {
         options_.log(
             "warning: a repeated frame rebuilt a per-frame table (the renderer's change "
             "detection saw a change): tables_ms understates the builds");

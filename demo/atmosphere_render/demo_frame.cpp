@@ -90,15 +90,13 @@ Result<DemoFrameReport> DemoFrame::draw(atmosphere::SkyRenderer& renderer,
   if (Status s = renderer.draw(scene_view, {framebuffer, viewport}, draw_options); !s) {
     return Error{s.message()};
   }
-  report.sky_view_built = renderer.last_report().sky_view_built;
-  report.sky_view_used = renderer.last_report().sky_view_used;
+  report.sky = renderer.last_report();
   const atmosphere::CompositeTarget composite{composite_framebuffer_.get(), viewport, depth_.get(),
                                               atmosphere::SceneDepth::kDepthTexture};
   if (Status s = renderer.composite(scene_view, composite, composite_options); !s) {
     return Error{s.message()};
   }
-  report.aerial_volume_built = renderer.last_report().aerial_volume_built;
-  report.aerial_volume_used = renderer.last_report().aerial_volume_used;
+  report.composite = renderer.last_report();
   return report;
 }
 

@@ -6,7 +6,8 @@
 // plane (SkyRenderer::draw(SceneView)), then the aerial perspective and fog over
 // the geometry (composite(SceneView) into a second framebuffer holding only the
 // colour, reading the depth texture). `render --scene demo` draws one frame;
-// `bench` times many.
+// `bench` times many; atmosphere-demo draws one per window frame and shows the
+// colour texture (colour_texture()) tone-mapped in its window.
 #pragma once
 
 #include <optional>
@@ -20,13 +21,16 @@
 
 namespace atmosphere_render {
 
-// What the renderer rebuilt and used in one frame (from its last_report() after
-// draw() and after composite()).
+// What the renderer rebuilt, skipped and used in one frame: its last_report()
+// after draw() (the sky pass) and after composite() (the aerial perspective and
+// fog), each with its summary() line.
 struct DemoFrameReport {
-  bool sky_view_built = false;
-  bool sky_view_used = false;
-  bool aerial_volume_built = false;
-  bool aerial_volume_used = false;
+  atmosphere::RenderReport sky;
+  atmosphere::RenderReport composite;
+  bool sky_view_built() const { return sky.sky_view_built; }
+  bool sky_view_used() const { return sky.sky_view_used; }
+  bool aerial_volume_built() const { return composite.aerial_volume_built; }
+  bool aerial_volume_used() const { return composite.aerial_volume_used; }
 };
 
 class DemoFrame {
@@ -50,6 +54,8 @@ class DemoFrame {
 
   // The framebuffer holding only the frame's colour (what the composite draws into).
   unsigned colour_framebuffer() const { return composite_framebuffer_.get(); }
+  // The frame's colour: RGBA32F, linear sRGB in cd m^-2, alpha 1 (nearest filtering).
+  unsigned colour_texture() const { return colour_.get(); }
   bool reversed_z() const { return reversed_z_; }
   int width() const { return width_; }
   int height() const { return height_; }

@@ -63,7 +63,8 @@ out vec4 colour;
 void main() { colour = vec4(v_colour, 1.0); }
 )";
 
-Result<GlObject> compile(const EngineGl& gl, GLenum type, const char* source, const char* what) {
+Result<GlObject> compile(const EngineGl& gl, GLenum type, const char* source,
+                         const std::string& what) {
   GlObject shader(gl.CreateShader(type), gl.DeleteShader);
   gl.ShaderSource(shader.get(), 1, &source, nullptr);
   gl.CompileShader(shader.get());
@@ -72,7 +73,8 @@ Result<GlObject> compile(const EngineGl& gl, GLenum type, const char* source, co
   if (ok != GL_TRUE) {
     char log[2048] = {};
     gl.GetShaderInfoLog(shader.get(), sizeof log, nullptr, log);
-    return Error{std::string("geometry pass: the ") + what + " shader does not compile: " + log};
+    return Error{what + ": the " + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                 " shader does not compile: " + log};
   }
   return shader;
 }
@@ -163,28 +165,39 @@ Result<atmosphere::Image> read_colour(const EngineGl& gl, GLuint framebuffer, in
   return image;
 }
 
+Result<GlObject> make_program(const EngineGl& gl, const std::string& what,
+                              const char* vertex_source, const char* fragment_source,
+                              const std::vector<std::pair<GLuint, const char*>>& attributes) {
+  Result<GlObject> vs = compile(gl, GL_VERTEX_SHADER, vertex_source, what);
+  if (!vs) return Error{vs.message()};
+  Result<GlObject> fs = compile(gl, GL_FRAGMENT_SHADER, fragment_source, what);
+  if (!fs) return Error{fs.message()};
+  GlObject program(gl.CreateProgram(), gl.DeleteProgram);
+  gl.AttachShader(program.get(), vs->get());
+  gl.AttachShader(program.get(), fs->get());
+  for (const auto& [location, name] : attributes) {
+    gl.BindAttribLocation(program.get(), location, name);
+  }
+  gl.LinkProgram(program.get());
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[2048] = {};
+    gl.GetProgramInfoLog(program.get(), sizeof log, nullptr, log);
+    return Error{what + ": the program does not link: " + log};
+  }
+  return program;
+}
+
 Result<GeometryPass> GeometryPass::create(const EngineGl& gl, const DemoScene& scene) {
   GeometryPass pass;
   pass.gl_ = &gl;
-  Result<GlObject> vs = compile(gl, GL_VERTEX_SHADER, kVertexShader, "vertex");
-  if (!vs) return Error{vs.message()};
-  Result<GlObject> fs = compile(gl, GL_FRAGMENT_SHADER, kFragmentShader, "fragment");
-  if (!fs) return Error{fs.message()};
-  pass.program_ = GlObject(gl.CreateProgram(), gl.DeleteProgram);
-  const GLuint program = pass.program_.get();
-  gl.AttachShader(program, vs->get());
-  gl.AttachShader(program, fs->get());
-  gl.BindAttribLocation(program, kPositionAttribute, "a_position");
-  gl.BindAttribLocation(program, kColourAttribute, "a_colour");
-  gl.LinkProgram(program);
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
-    return Error{std::string("geometry pass: the program does not link: ") + log};
-  }
-  pass.world_to_clip_location_ = gl.GetUniformLocation(program, "u_world_to_clip");
+  Result<GlObject> program =
+      make_program(gl, "geometry pass", kVertexShader, kFragmentShader,
+                   {{kPositionAttribute, "a_position"}, {kColourAttribute, "a_colour"}});
+  if (!program) return Error{program.message()};
+  pass.program_ = std::move(program).value();
+  pass.world_to_clip_location_ = gl.GetUniformLocation(pass.program_.get(), "u_world_to_clip");
 
   std::vector<Vertex> vertices;
   vertices.reserve(scene.triangles.size() * 3);

@@ -1,4 +1,4 @@
-// The GPU backend's own OpenGL, as an engine has it: its own function table
+// The GPU backend's (and atmosphere-demo's) own OpenGL, as an engine has it: its own function table
 // loaded through the context's loader (the library loads its own; neither sees
 // the other's), its framebuffers, textures and a tiny geometry pass. Everything
 // here is the tool's, not the library's: it uses only the public GL headers.
@@ -8,7 +8,9 @@
 
 #include <functional>
 #include <glm/mat4x4.hpp>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "atmosphere/gl_loader.h"
 #include "atmosphere/image.h"
@@ -58,6 +60,9 @@ namespace atmosphere_render {
   X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
   X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)           \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)               \
+  X(PFNGLUNIFORM1FPROC, Uniform1f)                             \
+  X(PFNGLUNIFORM1IPROC, Uniform1i)                             \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                     \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                 \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)           \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                 \
@@ -122,6 +127,14 @@ atmosphere::Result<GlObject> make_framebuffer(const EngineGl& gl, GLuint colour,
 // with alpha 0 (no view ray) are made black, as every backend leaves them.
 atmosphere::Result<atmosphere::Image> read_colour(const EngineGl& gl, GLuint framebuffer, int width,
                                                   int height);
+
+// A program of a vertex and a fragment shader (GLSL sources), with the given
+// attribute locations bound before it links; errors name `what` and carry the
+// compiler's or linker's log.
+atmosphere::Result<GlObject> make_program(
+    const EngineGl& gl, const std::string& what, const char* vertex_source,
+    const char* fragment_source,
+    const std::vector<std::pair<GLuint, const char*>>& attributes = {});
 
 // The geometry pass: the demo scene's triangles in one vertex buffer, drawn flat
 // with their colours (linear sRGB, cd m^-2, alpha 1) through a world -> clip
