@@ -3,8 +3,18 @@
 # renders the default sky (the earth preset, sun 10 degrees up, all-sky fisheye,
 # GPU backend on OSMesa) to ./sky.png.
 #   demo/run.sh [atmosphere-render render options, e.g. --camera equirect -o eq.png]
+# With --interactive first, it builds and starts the interactive demo instead
+# (a window: needs a display, or run it under xvfb-run; docs/demo.md):
+#   demo/run.sh --interactive [atmosphere-demo options, e.g. --sun-elevation 5 --fog exp]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+if [ "${1:-}" = "--interactive" ]; then
+  shift
+  "$root/scripts/setup.sh" "$root/build" atmosphere-demo
+  exec "$root/build/demo/atmosphere-demo" "$@"
+fi
+
 "$root/scripts/setup.sh" "$root/build" atmosphere-render
 
 # The output is ./sky.png unless the options name one.
