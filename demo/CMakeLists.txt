@@ -38,17 +38,28 @@ atmosphere_warnings(atmosphere-compare)
 find_package(glfw3 3.3 QUIET)
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 if(glfw3_FOUND AND IMGUI_FOUND)
-  file(GLOB ATMOSPHERE_DEMO_SOURCES CONFIGURE_DEPENDS
-       ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_demo/*.cpp)
   # The fog menu is presets/fog/*.json, embedded so that the demo runs anywhere.
   file(GLOB ATMOSPHERE_DEMO_FOG_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/presets/fog/*.json)
   atmosphere_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_fog_presets.cpp
                          ${ATMOSPHERE_DEMO_FOG_PRESETS} TABLE kFogPresets)
-  add_executable(atmosphere-demo ${ATMOSPHERE_DEMO_SOURCES}
-                                 ${CMAKE_CURRENT_BINARY_DIR}/embedded_fog_presets.cpp)
-  target_link_libraries(atmosphere-demo PRIVATE atmosphere_render_support atmosphere::atmosphere
-                                                atmosphere::headless glfw PkgConfig::IMGUI
-                                                CLI11::CLI11 ${CMAKE_DL_LIBS})
+  # The settings and the key table, without a window: what tests/test_demo_controls.cpp sees.
+  set(ATMOSPHERE_DEMO_CONTROLS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_demo/demo_settings.cpp
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_demo/controls.cpp)
+  add_library(atmosphere_demo_controls STATIC ${ATMOSPHERE_DEMO_CONTROLS_SOURCES}
+                                              ${CMAKE_CURRENT_BINARY_DIR}/embedded_fog_presets.cpp)
+  target_include_directories(atmosphere_demo_controls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_demo)
+  # GLFW for its key codes (glfw3.h) only.
+  target_link_libraries(atmosphere_demo_controls PUBLIC atmosphere_render_support atmosphere::atmosphere
+                                                        glfw)
+  atmosphere_warnings(atmosphere_demo_controls)
+
+  file(GLOB ATMOSPHERE_DEMO_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_demo/*.cpp)
+  list(REMOVE_ITEM ATMOSPHERE_DEMO_SOURCES ${ATMOSPHERE_DEMO_CONTROLS_SOURCES})
+  add_executable(atmosphere-demo ${ATMOSPHERE_DEMO_SOURCES})
+  target_link_libraries(atmosphere-demo PRIVATE atmosphere_demo_controls atmosphere_render_support
+                                                atmosphere::atmosphere atmosphere::headless glfw
+                                                PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})
   atmosphere_warnings(atmosphere-demo)
 else()
   message(STATUS "atmosphere-demo is not built: it needs GLFW 3.3 (libglfw3-dev) and Dear ImGui "

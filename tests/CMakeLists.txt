@@ -21,17 +21,24 @@ atmosphere_warnings(atmosphere_test_support)
 # Tests that see atmosphere-render's demo scene and camera (its geometry, to
 # know where the scene is in an image); built only with the demo.
 set(ATMOSPHERE_SCENE_TESTS test_demo_scene test_scene_camera test_cli_render test_cli_demo)
+# Tests of atmosphere-demo's settings and keys; built only with the demo.
+set(ATMOSPHERE_DEMO_TESTS test_demo_controls)
 
 foreach(source ${ATMOSPHERE_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   list(FIND ATMOSPHERE_SCENE_TESTS ${name} scene_test)
-  if(scene_test GREATER -1 AND NOT TARGET atmosphere_render_support)
+  list(FIND ATMOSPHERE_DEMO_TESTS ${name} demo_test)
+  if((scene_test GREATER -1 AND NOT TARGET atmosphere_render_support) OR
+     (demo_test GREATER -1 AND NOT TARGET atmosphere_demo_controls))
     continue()
   endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE atmosphere_test_support GTest::gtest_main)
   if(scene_test GREATER -1)
     target_link_libraries(${name} PRIVATE atmosphere_render_support)
+  endif()
+  if(demo_test GREATER -1)
+    target_link_libraries(${name} PRIVATE atmosphere_demo_controls)
   endif()
   target_compile_definitions(${name} PRIVATE
     ATMOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
