@@ -39,20 +39,23 @@ namespace {
 // table) as soon as the next one has begun.
 constexpr double kFrameTimeWindowS = 0.5;
 
-// What a frame rebuilt, as one line ("nothing" when it skipped everything).
-std::string rebuilt_line(const DemoFrameReport& r) {
+// What a frame rebuilt or re-sent, as one line ("nothing" when it skipped
+// everything). `params_changed`: this frame's set_atmosphere, set_quality or
+// set_colour saw a change (their report is replaced by draw()'s).
+std::string rebuilt_line(const DemoFrameReport& r, bool params_changed) {
   std::string line;
   auto add = [&](bool built, const char* what) {
     if (!built) return;
     if (!line.empty()) line += ", ";
     line += what;
   };
-  add(r.sky.params_changed || r.composite.params_changed, "parameters");
+  add(params_changed, "new parameters");
   add(r.sky.program_built || r.composite.program_built, "programs");
   add(r.sky.table_built || r.composite.table_built, "transmittance table");
   add(r.sky.multiple_scattering_built || r.composite.multiple_scattering_built,
       "multiple-scattering table");
   add(r.sky.colour_fit_built || r.composite.colour_fit_built, "colour fit");
+  add(r.sky.uniforms_uploaded || r.composite.uniforms_uploaded, "uniforms");
   add(r.sky_view_built(), "sky-view table");
   add(r.aerial_volume_built(), "aerial-perspective volume");
   return line.empty() ? "nothing (every table reused)" : line;
@@ -126,7 +129,7 @@ class DemoApp {
           frame_->draw(renderer_, view(width, height), draw_, composite_);
       if (!report) return fail("a frame failed: " + report.message());
       report_ = std::move(report).value();
-      status_.rebuilt = rebuilt_line(report_);
+      status_.rebuilt = rebuilt_line(report_, params_changed_);
       if (status_.rebuilt.rfind("nothing", 0) != 0) {
         status_.last_rebuild =
             "frame " + std::to_string(status_.frame + 1) + ": " + status_.rebuilt;
@@ -217,6 +220,7 @@ class DemoApp {
   // Hands what changed since the last frame to the renderer and the frame.
   Status apply_settings(int width, int height) {
     const DemoSettings& s = settings_;
+    params_changed_ = false;
     const AtmosphereEntry& entry = run_.atmospheres[static_cast<size_t>(s.atmosphere)];
     if (!applied_ || s.atmosphere != applied_->atmosphere || s.fog != applied_->fog ||
         s.fog_density_scale != applied_->fog_density_scale) {
@@ -231,12 +235,15 @@ class DemoApp {
         if (!applied_) return Error{params.message()};
       } else if (Status st = renderer_.set_atmosphere(*params); !st) {
         return st;
+      } else {
+        params_changed_ = params_changed_ || renderer_.last_report().params_changed;
       }
     }
     if (!applied_ || s.quality != applied_->quality) {
       Result<atmosphere::RenderQuality> quality = quality_for(s);
       if (!quality) return Error{quality.message()};
       if (Status st = quality->apply(renderer_); !st) return st;
+      params_changed_ = params_changed_ || renderer_.last_report().params_changed;
       quality->apply(draw_);
       quality->apply(composite_);
     }
@@ -329,6 +336,7 @@ class DemoApp {
   // The frames that began in the last kFrameTimeWindowS: start, wall time in ms.
   std::deque<std::pair<std::chrono::steady_clock::time_point, double>> recent_frames_;
   DemoAction pending_ = DemoAction::kNone;
+  bool params_changed_ = false;  // this frame's set_* calls saw a change
   bool quit_ = false;
   bool dragging_ = false;
   double cursor_x_ = 0.0;
