@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "atmosphere/image_io.h"
 #include "atmosphere/params.h"
 #include "atmosphere/units.h"
+#include "demo_scene.h"
 #include "scene_camera.h"
 #include "support/run_command.h"
 
@@ -220,6 +222,72 @@ TEST_F(CliDemo, SunDiskIsWhereTheCameraMatricesPutTheSun) {
   // Every pixel centre inside the disk: about its area.
   EXPECT_GE(count, 1);
   EXPECT_LE(count, static_cast<int>(std::ceil(M_PI * (disk_px + 1.0) * (disk_px + 1.0))));
+}
+
+TEST_F(CliDemo, GlFogActsOnTheSceneNotTheSkyAndAParameterFilesFogIsTheDefault) {
+  // The default view (yaw 0, pitch 10, sun 30 degrees up) looks at the demo
+  // scene; presets/fog/exp.json (radial, 0.001 per m) leaves f = exp(-5) of a
+  // point 5 km away.
+  const auto exp_fog =
+      atmosphere::load_fog_file(std::string(ATMOSPHERE_SOURCE_DIR) + "/presets/fog/exp.json");
+  ASSERT_TRUE(exp_fog.ok()) << exp_fog.message();
+  const atmosphere::Srgb8Image clear = screenshot("", "clear.png");
+  const atmosphere::Srgb8Image fogged = screenshot(" --fog exp", "exp.png");
+  // The same fog in a parameter file: the demo shows the file's own fog.
+  atmosphere::AtmosphereParams with_fog = atmosphere::earth_preset();
+  with_fog.fog = *exp_fog;
+  const std::string json = atmosphere::params_to_json(with_fog);
+  ASSERT_TRUE(atmosphere::write_file_atomically(out("earth-exp.json"),
+                                                std::vector<std::uint8_t>(json.begin(), json.end()))
+                  .ok());
+  const atmosphere::Srgb8Image from_file =
+      screenshot(" --params " + out("earth-exp.json"), "file.png");
+  ASSERT_EQ(clear.width, kWidth);
+  ASSERT_EQ(fogged.width, kWidth);
+  ASSERT_EQ(from_file.width, kWidth);
+  EXPECT_EQ(from_file.pixels, fogged.pixels) << "--params with a fog does not show the file's fog";
+
+  const atmosphere::SkyView view = view_of(90, 0, 10, 30, 0);
+  const atmosphere_render::DemoScene scene =
+      atmosphere_render::make_demo_scene(atmosphere::sun_direction(view));
+  const glm::dvec3 eye = atmosphere_render::camera_world_position(view);
+  // The fog colour as the PNG encodes it (default exposure).
+  atmosphere::Image fog_colour(1, 1);
+  fog_colour.at(0, 0) = glm::vec4(glm::vec3(exp_fog->colour), 1.0f);
+  const atmosphere::Srgb8Image fog_code = atmosphere::encode_srgb8(fog_colour);
+  int sky = 0, far_scene = 0;
+  for (int y = 1; y + 1 < kHeight; ++y) {
+    for (int x = 1; x + 1 < kWidth; ++x) {
+      // Pixels whose neighbours all see the same thing (no object edges).
+      std::optional<atmosphere_render::SceneHit> hits[5];
+      const int dx[5] = {0, -1, 1, 0, 0}, dy[5] = {0, 0, 0, -1, 1};
+      bool uniform = true;
+      for (int k = 0; k < 5; ++k) {
+        const auto d = atmosphere::view_direction(view.camera, x + dx[k] + 0.5, y + dy[k] + 0.5);
+        hits[k] = atmosphere_render::intersect(scene, eye, *d);
+        uniform = uniform && hits[k].has_value() == hits[0].has_value() &&
+                  (!hits[k] || hits[k]->object == hits[0]->object);
+      }
+      if (!uniform) continue;
+      const std::uint8_t* a = clear.at(x, y);
+      const std::uint8_t* b = fogged.at(x, y);
+      if (!hits[0]) {
+        // GL fog modes act on scene points only: the sky is the same image.
+        ++sky;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(a[c], b[c]) << "sky at " << x << "," << y;
+      } else if (hits[0]->distance_m > 5e3) {
+        // C = f (T C + S) + (1 - f) C_fog with f <= exp(-5) = 0.0067: within
+        // 0.0067 x ~1e4 cd m^-2 of the fog colour, under 2 codes after the tone
+        // map and the sRGB curve, plus 1 for rounding.
+        ++far_scene;
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_NEAR(b[c], fog_code.at(0, 0)[c], 3) << "scene at " << x << "," << y;
+        }
+      }
+    }
+  }
+  EXPECT_GT(sky, kWidth * kHeight / 4);
+  EXPECT_GT(far_scene, 500);
 }
 
 TEST_F(CliDemo, ScreenshotHasThePanelOnlyWhenAskedFor) {

@@ -54,9 +54,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--altitude", s.altitude_m, "Camera altitude above the ground, m [1, 1e6]")
       ->capture_default_str();
-  app.add_option("--fog", s.fog,
-                 "Fog: " + join(atmosphere_demo::fog_choice_names()) +
-                     " (atmosphere: the parameter file's own fog; the others: presets/fog/)")
+  app.add_option(
+         "--fog", s.fog,
+         "Fog: " + join(atmosphere_demo::fog_choice_names()) +
+             " (atmosphere: the parameter file's own fog, the default for a --params file with "
+             "one; the others: presets/fog/)")
       ->capture_default_str();
   app.add_option("--fog-density", s.fog_density_scale,
                  "Fog density factor [0.001, 1000] (a linear fog's distances are divided by it)")
@@ -120,6 +122,8 @@ int main(int argc, char** argv) {
     if (!atmosphere.params_file.empty()) {
       run.atmospheres.push_back({atmosphere.params_file, *chosen});
       s.atmosphere = static_cast<int>(run.atmospheres.size()) - 1;
+      // A parameter file's own fog shows unless --fog says otherwise.
+      if (app.count("--fog") == 0 && chosen->fog) s.fog = atmosphere_demo::kAtmosphereFog;
     } else {
       for (size_t i = 0; i < run.atmospheres.size(); ++i) {
         if (run.atmospheres[i].name == atmosphere.preset) s.atmosphere = static_cast<int>(i);
