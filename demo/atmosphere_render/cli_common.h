@@ -20,8 +20,9 @@ namespace atmosphere_render {
 
 // Exit codes.
 constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;  // a failure at run time (e.g. the output cannot be written)
-constexpr int kExitUsage = 2;    // a bad flag, value, parameter file, preset, ...
+constexpr int kExitFailure = 1;       // a failure at run time (e.g. the output cannot be written)
+constexpr int kExitUsage = 2;         // a bad flag, value, parameter file, preset, ...
+constexpr int kExitImagesDiffer = 3;  // a snapshot check or compare: the images differ
 
 // A subcommand: its CLI11 app and what runs it once the command line is parsed.
 struct Command {

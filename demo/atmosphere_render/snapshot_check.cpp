@@ -538,10 +538,10 @@ std::string snapshot_report_json(const std::vector<SnapshotOutcome>& outcomes,
 int snapshot_exit_code(const std::vector<SnapshotOutcome>& outcomes) {
   bool differ = false;
   for (const SnapshotOutcome& o : outcomes) {
-    if (!o.error.empty()) return 1;
+    if (!o.error.empty()) return kExitFailure;
     differ = differ || !o.failures.empty();
   }
-  return differ ? kExitImagesDiffer : 0;
+  return differ ? kExitImagesDiffer : kExitOk;
 }
 
 }  // namespace atmosphere_render

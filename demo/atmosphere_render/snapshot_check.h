@@ -27,12 +27,9 @@
 #include "atmosphere/image_compare.h"
 #include "atmosphere/image_io.h"
 #include "atmosphere/result.h"
+#include "cli_common.h"  // kExitImagesDiffer
 
 namespace atmosphere_render {
-
-// Exit status of a check or a compare whose images differ (0: all hold; 1: a
-// failure at run time; 2: a usage error, as cli_common.h defines them).
-constexpr int kExitImagesDiffer = 3;
 
 // What a snapshot must hold: each statistic at most its threshold (a value equal
 // to the threshold holds; a threshold of 0 demands an exact match).
