@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "atmosphere/environment_map.h"
 #include "atmosphere/units.h"
 
 namespace atmosphere {
@@ -28,6 +29,8 @@ glm::dvec3 camera_forward(const Camera& camera) {
       return {0.0, 0.0, 1.0};
     case CameraModel::kEquirect:
       return direction_from_angles(0.0, camera.yaw_rad);
+    case CameraModel::kCubemap:
+      return cube_axes_to_world(glm::dvec3(0.0, 0.0, 1.0));
   }
   return {0.0, 0.0, 1.0};
 }
@@ -60,6 +63,14 @@ std::optional<glm::dvec3> view_direction(const Camera& camera, double x, double 
       const double azimuth = camera.yaw_rad + kPi - 2.0 * kPi * x / w;
       const double elevation = 0.5 * kPi - kPi * y / h;
       return direction_from_angles(elevation, azimuth);
+    }
+    case CameraModel::kCubemap: {
+      const double n = w / 4.0;
+      const double column = std::floor(x / n);
+      const double row = std::floor(y / n);
+      const int face = cross_face(static_cast<int>(column), static_cast<int>(row));
+      if (face < 0) return std::nullopt;
+      return cube_direction(face, (x - column * n) / n, (y - row * n) / n);
     }
   }
   return std::nullopt;

@@ -24,6 +24,7 @@ namespace {  // NOLINT(google-build-namespaces): see above
 #pragma GCC diagnostic ignored "-Wunused-const-variable"
 #include "shaders/shared/camera.glsl"
 #include "shaders/shared/colour.glsl"
+#include "shaders/shared/cubemap.glsl"
 #include "shaders/shared/fog.glsl"
 #include "shaders/shared/geometry.glsl"
 #include "shaders/shared/march.glsl"

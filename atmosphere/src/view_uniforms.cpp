@@ -42,6 +42,9 @@ shader::ViewParameters make_view_parameters(double bottom_radius_m, const SkyVie
     case CameraModel::kEquirect:
       v.camera_model = shader::kCameraEquirect;
       break;
+    case CameraModel::kCubemap:
+      v.camera_model = shader::kCameraCubemap;
+      break;
   }
   // The perspective frame, as camera.cpp builds it (in double, then rounded).
   const glm::dvec3 right(std::sin(c.yaw_rad), -std::cos(c.yaw_rad), 0.0);

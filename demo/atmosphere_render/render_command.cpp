@@ -1,6 +1,7 @@
 // `atmosphere-render render`: renders a view of the sky, and optionally a scene
 // seen through the air and fog (--scene demo, --scene-distance), with a backend
-// and writes it as a PNG (tone-mapped sRGB, 8-bit) or a PFM (linear sRGB floats).
+// and writes it as an image file chosen by extension (image_io.h), or as a cubemap
+// environment map and its spherical-harmonic irradiance (environment_output.h).
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -26,6 +27,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "demo_scene.h"
+#include "environment_output.h"
 
 namespace atmosphere_render {
 namespace {
@@ -55,6 +57,7 @@ struct RenderArgs {
   std::string quality;       // --quality: a preset's name or a configuration's text
   std::string error_budget;  // --error-budget
   std::string scattering_orders;
+  EnvironmentArgs environment;  // --cubemap-faces, --sh-irradiance
 
   struct Entry {
     BackendInfo info;
@@ -72,6 +75,7 @@ constexpr CameraChoice kCameras[] = {
     {"fisheye", CameraModel::kFisheye, {512, 512}},
     {"perspective", CameraModel::kPerspective, {640, 360}},
     {"equirect", CameraModel::kEquirect, {512, 256}},
+    {"cubemap", CameraModel::kCubemap, kCubemapDefaultSize},
 };
 
 constexpr const char* kSceneNames[] = {"none", "demo"};
@@ -233,6 +237,10 @@ int run_render(CLI::App& app, RenderArgs& args) {
     if (!parsed) return usage(parsed.message());
     size = *parsed;
   }
+  if (const atmosphere::Status s = check_environment_options(args.environment, camera->model, size);
+      !s) {
+    return usage(s.message());
+  }
 
   // Angles, altitude, exposure.
   for (const atmosphere::Status& s : {
@@ -346,20 +354,21 @@ int run_render(CLI::App& app, RenderArgs& args) {
     }
   }
 
-  // Fail before a long render if the output cannot be written at all.
-  {
-    const std::string directory = directory_of(args.output);
+  // Fail before a long render if the outputs cannot be written at all.
+  for (const std::string& output : {args.output, args.environment.sh_file}) {
+    if (output.empty()) continue;
+    const std::string directory = directory_of(output);
     struct stat info {};
     if (::stat(directory.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
-      return runtime_error(cmd, "cannot write '" + args.output + "': the directory '" + directory +
-                                    "' does not exist");
+      return runtime_error(
+          cmd, "cannot write '" + output + "': the directory '" + directory + "' does not exist");
     }
   }
 
-  if (camera->model == CameraModel::kFisheye) {
+  if (camera->model == CameraModel::kFisheye || camera->model == CameraModel::kCubemap) {
     for (const char* flag : {"--fov", "--yaw", "--pitch"}) {
       if (app.count(flag) > 0)
-        std::cerr << "note: " << flag << " is ignored by the fisheye camera\n";
+        std::cerr << "note: " << flag << " is ignored by the " << camera->name << " camera\n";
     }
   } else if (camera->model == CameraModel::kEquirect) {
     for (const char* flag : {"--fov", "--pitch"}) {
@@ -397,18 +406,26 @@ int run_render(CLI::App& app, RenderArgs& args) {
   const RenderOutput& out = *rendered;
   const bool png = ends_with_png(args.output);
   const atmosphere::Status written =
-      png && out.srgb8 ? atmosphere::write_png(args.output, *out.srgb8)
-                       : atmosphere::write_image(args.output, out.image, args.exposure);
+      args.environment.cubemap_faces ? write_cubemap_faces(args.output, out.image, args.exposure)
+      : png && out.srgb8             ? atmosphere::write_png(args.output, *out.srgb8)
+                         : atmosphere::write_image(args.output, out.image, args.exposure);
   if (!written) return runtime_error(cmd, written.message());
+  if (!args.environment.sh_file.empty()) {
+    const atmosphere::Status sh =
+        write_sh_irradiance(args.environment.sh_file, out.image, view.camera);
+    if (!sh) return runtime_error(cmd, sh.message());
+  }
 
   char timing[64];
   std::snprintf(timing, sizeof timing, "%.2f s", seconds);
-  std::cout << args.output << ": " << size.width << "x" << size.height << " " << camera->name;
+  std::cout << (args.environment.cubemap_faces ? describe_face_paths(args.output) : args.output)
+            << ": " << size.width << "x" << size.height << " " << camera->name;
   if (const std::string words = describe(scene); !words.empty()) std::cout << ", " << words;
   if (params->fog) std::cout << ", fog " << fog_mode_name(params->fog->mode);
   std::cout << ", backend " << args.backend;
   if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
   if (!quality_note.empty()) std::cout << ", " << quality_note;
+  if (!args.environment.sh_file.empty()) std::cout << ", SH in " << args.environment.sh_file;
   std::cout << ", " << timing << "\n";
   return kExitOk;
 }
@@ -433,7 +450,7 @@ Command add_render_command(CLI::App& parent) {
       "Camera: " + camera_names() + " (default: fisheye; perspective with --scene demo)");
   app->add_option("--size", args->size,
                   "Image size WxH in pixels (default: 512x512 fisheye, 640x360 perspective, "
-                  "512x256 equirect)");
+                  "512x256 equirect, 1024x768 cubemap: a cross 4N x 3N of N-pixel faces)");
   app->add_option("--fov", args->fov_deg, "Horizontal field of view, degrees (perspective)")
       ->capture_default_str();
   app->add_option("--yaw", args->yaw_deg,
@@ -461,6 +478,16 @@ Command add_render_command(CLI::App& parent) {
                   "Output file: .png (tone-mapped sRGB, 8-bit), or linear sRGB in cd m^-2: "
                   ".pfm or .exr (32-bit float), .hdr (Radiance RGBE)")
       ->capture_default_str();
+  const std::string environment_group = "Environment maps (docs/environment_maps.md)";
+  app->add_flag("--cubemap-faces", args->environment.cubemap_faces,
+                "With --camera cubemap: write the six faces as separate files named after -o "
+                "with _px, _nx, _py, _ny, _pz, _nz before the extension (GL face order) instead "
+                "of the cross")
+      ->group(environment_group);
+  app->add_option("--sh-irradiance", args->environment.sh_file,
+                  "With --camera equirect or cubemap: also write FILE.json, the sky's irradiance "
+                  "(and radiance) as 9 spherical-harmonic coefficients per linear sRGB channel")
+      ->group(environment_group);
   const std::string scene_group = "Scene and fog";
   app->add_option("--scene", args->scene,
                   "Scene in front of the sky: none, or demo (a ground out to 60 km and towers "

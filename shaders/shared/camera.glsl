@@ -6,6 +6,7 @@
 #ifndef ATMOSPHERE_CAMERA_GLSL
 #define ATMOSPHERE_CAMERA_GLSL
 
+#include "cubemap.glsl"
 #include "geometry.glsl"
 #ifndef ATMOSPHERE_CPP
 #include "uniforms.glsl"
@@ -26,6 +27,22 @@ vec2 get_image_position(ATMOSPHERE_VIEW_PARAMS vec2 frag) {
   vec2 p = frag - vec2(u_view.viewport.x, u_view.viewport.y);
   return vec2(p.x * u_view.image.x / u_view.viewport.z,
               (u_view.viewport.w - p.y) * u_view.image.y / u_view.viewport.w);
+}
+
+// The unit world direction through image position `pixel` of the cubemap
+// camera's horizontal cross (width 4 N, height 3 N for faces of N pixels; see
+// cubemap.glsl), or false in the cross's six empty cells.
+bool get_cubemap_view_direction(ATMOSPHERE_VIEW_PARAMS vec2 pixel, OUT(vec3) direction) {
+  float n = u_view.image.x / 4.0f;
+  float column = floor(pixel.x / n);
+  float row = floor(pixel.y / n);
+  int face = get_cross_face(int(column), int(row));
+  direction = vec3(0.0f, 0.0f, 1.0f);
+  if (face < 0) return false;
+  // (sc, tc) in [-1, 1]: s runs with the image's x, t with its y (downward).
+  vec2 sc_tc = 2.0f * (pixel - n * vec2(column, row)) / n - vec2(1.0f);
+  direction = normalize(get_world_from_cube_axes(get_cube_face_direction(face, sc_tc)));
+  return true;
 }
 
 // Normalised device coordinates (x, y) of an image position.
@@ -69,7 +86,7 @@ vec3 get_affine_view_direction(ATMOSPHERE_VIEW_PARAMS vec2 pixel) {
 
 // The unit view direction through image position `pixel`, in the frame of
 // ViewParameters::camera (camera.h's view_direction for its models). Returns
-// false outside a fisheye's circle.
+// false outside a fisheye's circle and in a cubemap cross's empty cells.
 bool get_view_direction(ATMOSPHERE_VIEW_PARAMS vec2 pixel, OUT(vec3) direction) {
   float w = u_view.image.x;
   float h = u_view.image.y;
@@ -93,6 +110,9 @@ bool get_view_direction(ATMOSPHERE_VIEW_PARAMS vec2 pixel, OUT(vec3) direction) 
     vec2 horizontal = rho > 0.0f ? vec2(-dy, -dx) / rho : vec2(1.0f, 0.0f);
     direction = vec3(s * horizontal.x, s * horizontal.y, cos(zenith_angle));
     return true;
+  }
+  if (ATMOSPHERE_CAMERA_MODEL == kCameraCubemap) {
+    return get_cubemap_view_direction(ATMOSPHERE_VIEW_ARGS pixel, direction);
   }
   float yaw = u_view.image.w;
   float azimuth = yaw + kPi - 2.0f * kPi * pixel.x / w;

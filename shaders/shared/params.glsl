@@ -47,6 +47,7 @@ const int kCameraPerspective = 0;
 const int kCameraFisheye = 1;
 const int kCameraEquirect = 2;
 const int kCameraMatrices = 3;
+const int kCameraCubemap = 4;
 
 // ViewParameters::output.
 const int kOutputLinear = 0;          // linear sRGB, cd m^-2

@@ -18,6 +18,9 @@ enum class CameraModel {
   kEquirect,     // 360 x 180 seen from inside: azimuth yaw + pi at the left edge
                  // down to yaw - pi at the right (yaw in the centre, +y left of
                  // +x as when standing), zenith at the top row, nadir at the bottom
+  kCubemap,      // the six faces of a GL cube map in one horizontal cross image,
+                 // 4 N x 3 N for faces of N pixels (environment_map.h); the six
+                 // empty cells have no ray. World-aligned: yaw and pitch unused
 };
 
 struct Camera {
@@ -30,7 +33,8 @@ struct Camera {
 };
 
 // The unit view direction through image position (x, y) in pixels from the
-// top-left corner (pixel centres at +0.5), or nothing outside a fisheye's circle.
+// top-left corner (pixel centres at +0.5), or nothing outside a fisheye's circle
+// and in a cubemap cross's empty cells.
 std::optional<glm::dvec3> view_direction(const Camera& camera, double x, double y);
 
 // A unit direction from its elevation and azimuth (radians).
@@ -49,8 +53,9 @@ glm::dvec3 camera_position(double bottom_radius_m, const SkyView& view);
 // The unit direction toward the sun.
 glm::dvec3 sun_direction(const SkyView& view);
 // The direction through the image's centre: the perspective camera's forward
-// axis, the fisheye's zenith, the equirect's (yaw, elevation 0). The GL fog
-// modes measure eye-plane depth along it.
+// axis, the fisheye's zenith, the equirect's (yaw, elevation 0); for the cubemap,
+// the axis of the cross's middle face, cube +Z (world -y). The GL fog modes
+// measure eye-plane depth along it.
 glm::dvec3 camera_forward(const Camera& camera);
 
 }  // namespace atmosphere

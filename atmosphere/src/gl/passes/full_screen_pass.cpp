@@ -49,11 +49,12 @@ std::string PassVariant::describe() const {
                                  std::pair{ozone, "ozone"}, std::pair{fog_medium, "fog"}}) {
     if (on) media += (media.empty() ? "" : "+") + std::string(name);
   }
-  static const char* const kCameras[] = {"perspective", "fisheye", "equirect", "matrices"};
+  static const char* const kCameras[] = {"perspective", "fisheye", "equirect", "matrices",
+                                         "cubemap"};
   static const char* const kOutputs[] = {"linear", "tone-mapped sRGB", "view direction"};
   std::string text =
       "bands " + std::to_string(bands) + ", media " + (media.empty() ? "none" : media) +
-      ", camera " + (camera_model >= 0 && camera_model < 4 ? kCameras[camera_model] : "?") +
+      ", camera " + (camera_model >= 0 && camera_model < 5 ? kCameras[camera_model] : "?") +
       ", output " + (output_mode >= 0 && output_mode < 3 ? kOutputs[output_mode] : "?");
   text += multiple_scattering ? ", multiple scattering" : ", single scattering";
   if (sky_view_table) text += ", sky-view table";
