@@ -740,9 +740,9 @@ TEST(GpuContext, CameraMappingMatchesViewDirection) {
   ASSERT_TRUE(created.ok());
   DrawOptions options;
   options.output = OutputMode::kViewDirection;
-  for (CameraModel model :
-       {CameraModel::kPerspective, CameraModel::kFisheye, CameraModel::kEquirect}) {
-    SkyView view = make_view(model, 40, 30, 1.0, 10.0);
+  for (CameraModel model : {CameraModel::kPerspective, CameraModel::kFisheye,
+                            CameraModel::kEquirect, CameraModel::kCubemap}) {
+    SkyView view = make_view(model, 40, 30, 1.0, 10.0);  // a cubemap cross of 10-pixel faces
     view.camera.fov_rad = radians(70.0);
     view.camera.yaw_rad = radians(35.0);
     view.camera.pitch_rad = radians(20.0);
@@ -766,6 +766,9 @@ TEST(GpuContext, CameraMappingMatchesViewDirection) {
     }
     if (model == CameraModel::kFisheye) {
       EXPECT_GT(outside, 0);
+    }
+    if (model == CameraModel::kCubemap) {
+      EXPECT_EQ(outside, 6 * 10 * 10);  // the cross's six empty cells
     }
   }
 }
