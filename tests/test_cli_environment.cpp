@@ -18,6 +18,7 @@
 #include "atmosphere/environment_map.h"
 #include "atmosphere/image_io.h"
 #include "atmosphere/spherical_harmonics.h"
+#include "atmosphere/units.h"
 #include "support/run_command.h"
 
 namespace {
@@ -177,6 +178,49 @@ TEST_F(CliEnvironment, ShIrradianceIsTheProjectionOfTheImage) {
     EXPECT_GT(up.g, j["irradiance_down"][1].get<double>());
     EXPECT_DOUBLE_EQ(j["irradiance_down"][1].get<double>(), down.g);
   }
+}
+
+// A sun disk on a pixel's centre ray (equirect 64x32: pixel (28, 12) looks at
+// azimuth and elevation 19.6875 degrees) is left out of the coefficients: that
+// pixel is skipped, so they differ from those of the render without the disk
+// (--no-sun-disk) by that one pixel's sky at most.
+TEST_F(CliEnvironment, ShIrradianceLeavesTheSunDiskOut) {
+  const std::string view =
+      "--camera equirect --size 64x32 --sun-elevation 19.6875 --sun-azimuth 19.6875" + kFast;
+  ASSERT_EQ(render(view + " -o " + shell_quote(out("disk.pfm")) + " --sh-irradiance " +
+                   shell_quote(out("disk.json")))
+                .exit_code,
+            0);
+  const CommandResult r = render(view + " --no-sun-disk -o " + shell_quote(out("sky.pfm")) +
+                                 " --sh-irradiance " + shell_quote(out("sky.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("no sun disk"), std::string::npos) << r.out;
+  const atmosphere::Image disk = read("disk.pfm");
+  const atmosphere::Image sky = read("sky.pfm");
+  EXPECT_GT(disk.at(28, 12).g, 1000.0f * sky.at(28, 12).g);  // the disk is drawn there
+  std::ifstream a(out("disk.json")), b(out("sky.json"));
+  const nlohmann::json with_disk = nlohmann::json::parse(a);
+  const nlohmann::json without = nlohmann::json::parse(b);
+  EXPECT_EQ(with_disk["sun"]["disk_pixels_skipped"], 1);
+  EXPECT_EQ(without["sun"]["disk_pixels_skipped"], 0);
+  EXPECT_EQ(with_disk["sun"]["in_coefficients"], false);
+  // The sun's direction in cube axes: (cos e cos a, sin e, -cos e sin a).
+  const double e = atmosphere::radians(19.6875);
+  EXPECT_NEAR(with_disk["sun"]["direction"][1].get<double>(), std::sin(e), 1e-12);
+  EXPECT_NEAR(with_disk["sun"]["direction"][2].get<double>(), -std::cos(e) * std::sin(e), 1e-12);
+  // One pixel's share of E(n): L Omega sum_k A_l |Y_k(w)| |Y_k(n)| <= L Omega sum_l
+  // A_l (2 l + 1) / (4 pi) = 1.0625 L Omega (Cauchy-Schwarz within each band and
+  // the addition theorem, sum_m Y_lm(w)^2 = (2 l + 1) / (4 pi)).
+  atmosphere::Camera camera;
+  camera.model = atmosphere::CameraModel::kEquirect;
+  camera.width = 64;
+  camera.height = 32;
+  const double omega = *atmosphere::pixel_solid_angle(camera, 28, 12);
+  const double share = 1.0625 * sky.at(28, 12).g * omega;
+  for (const char* key : {"irradiance_up", "irradiance_down"}) {
+    EXPECT_NEAR(with_disk[key][1].get<double>(), without[key][1].get<double>(), share) << key;
+  }
+  EXPECT_NE(with_disk["irradiance_up"][1].get<double>(), without["irradiance_up"][1].get<double>());
 }
 
 TEST_F(CliEnvironment, BadCombinationsExitWithTwoAndWriteNothing) {

@@ -64,6 +64,9 @@ struct RenderOptions {
   // default (gpu: every order, through its multiple-scattering table;
   // reference: 1, the reference integrator). Each backend checks what it takes.
   std::optional<std::string> scattering_orders;
+  // Whether the sun disk is drawn (render --no-sun-disk: the sky alone, as an
+  // environment map for an engine that lights with its own sun wants it).
+  bool sun_disk = true;
   // Exposure (cd^-1 m^2) for a backend that also produces tone-mapped 8-bit output.
   double exposure = atmosphere::kDefaultExposure;
   // Called now and then with the fraction done, in [0, 1], from the calling

@@ -185,6 +185,7 @@ class GpuBackend final : public Backend {
         shadow_march_ ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
     Frame frame{gl.value(), renderer.value(), view, {}, {}};
     frame.draw.exposure = options.exposure;
+    frame.draw.sun_disk = options.sun_disk;
     quality.apply(frame.draw);
     frame.draw.shadow = shadow;
     quality.apply(frame.composite);

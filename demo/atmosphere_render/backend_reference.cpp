@@ -109,6 +109,7 @@ class ReferenceBackend final : public Backend {
     reference.view_samples = view_samples_;
     reference.shadow_samples = shadow_samples_;
     reference.threads = threads_;
+    reference.sun_disk = options.sun_disk;
     const atmosphere::ReferenceIntegrator integrator(params, reference);
     atmosphere::ReferenceCost cost;
     RenderOutput out;
@@ -136,6 +137,7 @@ class ReferenceBackend final : public Backend {
     pt.view_samples = view_samples_;
     pt.shadow_samples = shadow_samples_;
     pt.threads = threads_;
+    pt.sun_disk = options.sun_disk;
     auto tracer = atmosphere::make_path_tracer(params, pt);
     if (!tracer) return atmosphere::Error{tracer.message()};
     const auto start = std::chrono::steady_clock::now();

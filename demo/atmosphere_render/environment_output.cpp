@@ -1,5 +1,7 @@
 #include "environment_output.h"
 
+#include <cmath>
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -78,9 +80,27 @@ Status write_cubemap_faces(const std::string& output, const atmosphere::Image& c
 }
 
 Status write_sh_irradiance(const std::string& path, const atmosphere::Image& image,
-                           const atmosphere::Camera& camera) {
-  auto radiance =
-      atmosphere::project_environment_map(image, camera, atmosphere::ShFrame::kCubeAxes);
+                           const atmosphere::SkyView& view, double sun_angular_radius_rad,
+                           bool sun_disk) {
+  const atmosphere::Camera& camera = view.camera;
+  const glm::dvec3 sun = atmosphere::sun_direction(view);
+  // The disk's pixels: their centre ray within its radius, with 2% to spare for
+  // the GPU's float cosine (1 - cos(radius) is 1.1e-5, resolved to 0.5%).
+  atmosphere::Image sky = image;
+  int skipped = 0;
+  if (sun_disk && sky.width == camera.width && sky.height == camera.height) {
+    const double cos_radius = std::cos(1.02 * sun_angular_radius_rad);
+    for (int y = 0; y < sky.height; ++y) {
+      for (int x = 0; x < sky.width; ++x) {
+        const auto d = atmosphere::view_direction(camera, x + 0.5, y + 0.5);
+        if (d && glm::dot(*d, sun) >= cos_radius && sky.at(x, y).a > 0.0f) {
+          sky.at(x, y).a = 0.0f;
+          ++skipped;
+        }
+      }
+    }
+  }
+  auto radiance = atmosphere::project_environment_map(sky, camera, atmosphere::ShFrame::kCubeAxes);
   if (!radiance) return atmosphere::Error{"cannot write '" + path + "': " + radiance.message()};
   const atmosphere::ShCoefficients irradiance = atmosphere::sh_irradiance_from_radiance(*radiance);
   nlohmann::json j;
@@ -107,6 +127,12 @@ Status write_sh_irradiance(const std::string& path, const atmosphere::Image& ima
   // quick check of the numbers.
   j["irradiance_up"] = rgb(atmosphere::evaluate_sh(irradiance, {0.0, 1.0, 0.0}));
   j["irradiance_down"] = rgb(atmosphere::evaluate_sh(irradiance, {0.0, -1.0, 0.0}));
+  // The sun is not in the coefficients: its direction (cube axes, toward the
+  // sun) for the engine's directional light, and how many disk pixels were skipped.
+  j["sun"] = {{"direction", rgb(atmosphere::world_to_cube_axes(sun))},
+              {"angular_radius_rad", sun_angular_radius_rad},
+              {"in_coefficients", false},
+              {"disk_pixels_skipped", skipped}};
   const std::string text = j.dump(2) + "\n";
   return atmosphere::write_file_atomically(path,
                                            std::vector<std::uint8_t>(text.begin(), text.end()));

@@ -58,6 +58,7 @@ struct RenderArgs {
   std::string error_budget;  // --error-budget
   std::string scattering_orders;
   EnvironmentArgs environment;  // --cubemap-faces, --sh-irradiance
+  bool no_sun_disk = false;
 
   struct Entry {
     BackendInfo info;
@@ -260,6 +261,7 @@ int run_render(CLI::App& app, RenderArgs& args) {
 
   RenderOptions options;
   options.exposure = args.exposure;
+  options.sun_disk = !args.no_sun_disk;
   if (app.count("--scattering-orders") > 0) options.scattering_orders = args.scattering_orders;
   if (app.count("--wavelengths") > 0) {
     const atmosphere::Status s =
@@ -412,7 +414,8 @@ int run_render(CLI::App& app, RenderArgs& args) {
   if (!written) return runtime_error(cmd, written.message());
   if (!args.environment.sh_file.empty()) {
     const atmosphere::Status sh =
-        write_sh_irradiance(args.environment.sh_file, out.image, view.camera);
+        write_sh_irradiance(args.environment.sh_file, out.image, view,
+                            params->sun_angular_radius_rad, options.sun_disk);
     if (!sh) return runtime_error(cmd, sh.message());
   }
 
@@ -422,6 +425,7 @@ int run_render(CLI::App& app, RenderArgs& args) {
             << ": " << size.width << "x" << size.height << " " << camera->name;
   if (const std::string words = describe(scene); !words.empty()) std::cout << ", " << words;
   if (params->fog) std::cout << ", fog " << fog_mode_name(params->fog->mode);
+  if (args.no_sun_disk) std::cout << ", no sun disk";
   std::cout << ", backend " << args.backend;
   if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
   if (!quality_note.empty()) std::cout << ", " << quality_note;
@@ -487,6 +491,10 @@ Command add_render_command(CLI::App& parent) {
   app->add_option("--sh-irradiance", args->environment.sh_file,
                   "With --camera equirect or cubemap: also write FILE.json, the sky's irradiance "
                   "(and radiance) as 9 spherical-harmonic coefficients per linear sRGB channel")
+      ->group(environment_group);
+  app->add_flag("--no-sun-disk", args->no_sun_disk,
+                "Leave the sun disk out (the sky alone: an environment map for an engine that "
+                "lights with its own sun)")
       ->group(environment_group);
   const std::string scene_group = "Scene and fog";
   app->add_option("--scene", args->scene,
