@@ -48,9 +48,9 @@ atmosphere::Status write_cubemap_faces(const std::string& output, const atmosphe
 // in an equirect or cubemap image of `view` as JSON (in GL cube axes;
 // docs/environment_maps.md), atomically. The sun disk is left out: when it was
 // drawn (`sun_disk`), the pixels whose centre ray falls on it (within
-// `sun_angular_radius_rad`) are skipped, since one texel's solid angle is
-// hundreds of times the disk's; the file gives the sun's direction for an
-// engine's own sun light.
+// `sun_angular_radius_rad`) are skipped: a texel that shows the disk would count
+// it over its own solid angle rather than the disk's; the file gives the sun's
+// direction for an engine's own sun light.
 atmosphere::Status write_sh_irradiance(const std::string& path, const atmosphere::Image& image,
                                        const atmosphere::SkyView& view,
                                        double sun_angular_radius_rad, bool sun_disk);
