@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <vector>
 
@@ -258,11 +259,42 @@ TEST(SphericalHarmonics, UpperHemisphereSkyHasItsClosedForm) {
             << "camera " << static_cast<int>(camera.model) << " normal " << n.x << "," << n.y << ","
             << n.z;
       }
-      EXPECT_NEAR(evaluate_sh(irradiance, in_frame({0, 0, 1})).g, kPi,
-                  irradiance_bound(bounds, {0, 0, 1}));
+      const double up = evaluate_sh(irradiance, in_frame({0, 0, 1})).g;
+      std::printf("%s %dx%d: E(up) - pi = %.3g (bound %.3g)\n",
+                  camera.model == CameraModel::kEquirect ? "equirect" : "cubemap", camera.width,
+                  camera.height, up - kPi, irradiance_bound(bounds, {0, 0, 1}));
+      EXPECT_NEAR(up, kPi, irradiance_bound(bounds, {0, 0, 1}));
       EXPECT_NEAR(evaluate_sh(irradiance, in_frame({0, 0, -1})).g, 0.0,
                   irradiance_bound(bounds, {0, 0, -1}));
     }
+  }
+}
+
+// The bound above is first order in the pixel size, which keeps it simple and
+// safe; the projection (centre values over exact solid angles, a midpoint rule)
+// is second order: halving the pixel size divides the error of E(up) for the
+// upper-hemisphere sky by 4 asymptotically (by more than 3 here). A wrong solid
+// angle or direction would leave a first-order (or constant) error.
+TEST(SphericalHarmonics, ErrorsFallAsTheSquareOfThePixelSize) {
+  for (Camera camera : environment_cameras()) {
+    camera.width /= 4;  // equirect 256x128 and 512x256; cubemap 192x144 and 384x288
+    camera.height /= 4;
+    double errors[2] = {};
+    for (double& error : errors) {
+      const Image image =
+          sky_image(camera, [](const glm::dvec3& d) { return glm::dvec3(d.z > 0.0 ? 1.0 : 0.0); });
+      const Result<ShCoefficients> projected =
+          project_environment_map(image, camera, ShFrame::kWorld);
+      ASSERT_TRUE(projected.ok()) << projected.message();
+      error = std::fabs(evaluate_sh(sh_irradiance_from_radiance(*projected), {0, 0, 1}).g - kPi);
+      camera.width *= 2;
+      camera.height *= 2;
+    }
+    std::printf("%s: E(up) error %.3g, then %.3g at twice the size (ratio %.2f)\n",
+                camera.model == CameraModel::kEquirect ? "equirect" : "cubemap", errors[0],
+                errors[1], errors[0] / errors[1]);
+    EXPECT_GT(errors[0] / errors[1], 3.0);
+    EXPECT_LT(errors[0] / errors[1], 5.0);
   }
 }
 
