@@ -71,6 +71,19 @@ struct RenderOptions {
   std::function<void(double)> progress;
 };
 
+// What a render rebuilt of a GPU renderer's cached work (the renderer's
+// RenderReport over every call of one render): a backend that keeps its
+// renderer between renders (the GPU backend) rebuilds only what the change
+// since its previous render needs.
+struct Rebuilds {
+  bool transmittance = false;        // the transmittance table
+  bool multiple_scattering = false;  // the multiple-scattering table
+  bool colour_fit = false;           // the RGB mode's colour weights
+  bool sky_view = false;             // the sky-view table
+  bool aerial_volume = false;        // the aerial-perspective volume
+  bool programs = false;             // a pass's program compiled and linked
+};
+
 // What a backend produced.
 struct RenderOutput {
   // Linear sRGB in cd m^-2 (alpha 0 where there is no ray). Always filled.
@@ -82,6 +95,9 @@ struct RenderOutput {
   // A short backend-specific note for the summary line, e.g. "48 wavelengths,
   // 3.1e+07 samples/s".
   std::string summary;
+  // What this render rebuilt; nothing for a backend without cached tables (the
+  // reference).
+  std::optional<Rebuilds> rebuilds;
 };
 
 class Backend {
@@ -101,7 +117,10 @@ class Backend {
   }
 
   // Renders. `params` has been validated; `view` has the size and camera. An
-  // error is a failure at run time (exit code 1).
+  // error is a failure at run time (exit code 1). A backend may keep state
+  // between calls on one object (the GPU backend keeps its GL context and
+  // renderer, so a sweep's renders rebuild only what changed); each call's
+  // output is the same as a fresh backend's.
   virtual atmosphere::Result<RenderOutput> render(const atmosphere::AtmosphereParams& params,
                                                   const atmosphere::SkyView& view,
                                                   const RenderOptions& options) = 0;

@@ -37,14 +37,27 @@ using atmosphere::Image;
 using atmosphere::Result;
 using atmosphere::Status;
 
-// What every frame needs: the tool's GL, the renderer and the pass options.
+// Adds what one renderer call rebuilt (its report) to a render's rebuilds.
+void note_rebuilds(const atmosphere::RenderReport& report, Rebuilds* rebuilds) {
+  rebuilds->transmittance |= report.table_built;
+  rebuilds->multiple_scattering |= report.multiple_scattering_built;
+  rebuilds->colour_fit |= report.colour_fit_built;
+  rebuilds->sky_view |= report.sky_view_built;
+  rebuilds->aerial_volume |= report.aerial_volume_built;
+  rebuilds->programs |= report.program_built;
+}
+
+// What every frame needs: the tool's GL, the renderer and the pass options,
+// and where the renderer's rebuilds are noted.
 struct Frame {
   const EngineGl& gl;
   atmosphere::SkyRenderer& renderer;
   const atmosphere::SkyView& view;
   atmosphere::DrawOptions draw;
   atmosphere::CompositeOptions composite;
+  Rebuilds* rebuilds;
   atmosphere::Viewport viewport() const { return {0, 0, view.camera.width, view.camera.height}; }
+  void note() const { note_rebuilds(renderer.last_report(), rebuilds); }
 };
 
 // An RGBA32F colour texture of the view's size and a framebuffer holding only it.
@@ -75,6 +88,7 @@ Result<Image> render_sky(const Frame& f) {
   if (Status s = f.renderer.draw(f.view, {framebuffer, f.viewport()}, f.draw); !s) {
     return Error{s.message()};
   }
+  f.note();
   return read_colour(f.gl, framebuffer, f.view.camera.width, f.view.camera.height);
 }
 
@@ -97,6 +111,7 @@ Result<Image> render_distance_scene(const Frame& f, const RenderScene& scene) {
   if (Status s = f.renderer.draw(f.view, {framebuffer, f.viewport()}, f.draw); !s) {
     return Error{s.message()};
   }
+  f.note();
   f.gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   clear_colour(f.gl, framebuffer, glm::vec4(glm::vec3(scene.colour), 0.0f));
   f.gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -105,6 +120,7 @@ Result<Image> render_distance_scene(const Frame& f, const RenderScene& scene) {
   if (Status s = f.renderer.composite(f.view, composite, f.composite); !s) {
     return Error{s.message()};
   }
+  f.note();
   return read_colour(f.gl, framebuffer, f.view.camera.width, f.view.camera.height);
 }
 
@@ -113,10 +129,10 @@ Result<Image> render_demo_scene(const Frame& f, const DemoScene& scene, bool* re
       DemoFrame::create(f.gl, scene, f.view.camera.width, f.view.camera.height);
   if (!frame) return Error{frame.message()};
   *reversed_z = frame->reversed_z();
-  if (Result<DemoFrameReport> drawn = frame->draw(f.renderer, f.view, f.draw, f.composite);
-      !drawn) {
-    return Error{drawn.message()};
-  }
+  Result<DemoFrameReport> drawn = frame->draw(f.renderer, f.view, f.draw, f.composite);
+  if (!drawn) return Error{drawn.message()};
+  note_rebuilds(drawn->draw_report, f.rebuilds);
+  note_rebuilds(drawn->composite_report, f.rebuilds);
   return frame->read();
 }
 
@@ -159,16 +175,11 @@ class GpuBackend final : public Backend {
                               const atmosphere::SkyView& view,
                               const RenderOptions& options) override {
     using namespace atmosphere;  // NOLINT
-    Result<HeadlessContext> context = HeadlessContext::create();
-    if (!context) return Error{context.message()};
-    const GlProcLoader loader = context->loader();
-    // The tool's GL and the renderer's are loaded separately, as an engine's
-    // and a library's are.
-    const Result<EngineGl> gl = EngineGl::load(loader);
-    if (!gl) return Error{gl.message()};
-    Result<SkyRenderer> renderer = SkyRenderer::create(loader);
-    if (!renderer) return Error{renderer.message()};
-    if (Status s = renderer.value().set_atmosphere(params); !s) return Error{s.message()};
+    Result<Session*> session = open_session();
+    if (!session) return Error{session.message()};
+    SkyRenderer& renderer = (*session)->renderer;
+    // Only what differs from the previous render is rebuilt.
+    if (Status s = renderer.set_atmosphere(params); !s) return Error{s.message()};
     // A quality level (--quality, --error-budget) sets the tables, the view
     // samples and the colour; else the flags do.
     RenderQuality quality;
@@ -180,10 +191,11 @@ class GpuBackend final : public Backend {
                                         : ColourSettings::spectral(options.wavelengths.value_or(
                                               ColourSettings::kDefaultSpectralWavelengths));
     }
-    if (Status s = quality.apply(renderer.value()); !s) return Error{s.message()};
+    if (Status s = quality.apply(renderer); !s) return Error{s.message()};
     const ShadowMode shadow =
         shadow_march_ ? ShadowMode::kShadowMarch : ShadowMode::kTransmittanceTable;
-    Frame frame{gl.value(), renderer.value(), view, {}, {}};
+    Rebuilds rebuilds;
+    Frame frame{(*session)->gl, renderer, view, {}, {}, &rebuilds};
     frame.draw.exposure = options.exposure;
     quality.apply(frame.draw);
     frame.draw.shadow = shadow;
@@ -214,7 +226,8 @@ class GpuBackend final : public Backend {
     if (!image) return Error{image.message()};
     out.image = std::move(image).value();
     // The table's figures stay in every report after its build.
-    const RenderReport report = renderer->last_report();
+    const RenderReport report = renderer.last_report();
+    out.rebuilds = rebuilds;
     if (options.progress) options.progress(1.0);
     char summary[200];
     // The table is built on the GPU, asynchronously: the report's time is
@@ -230,6 +243,45 @@ class GpuBackend final : public Backend {
   }
 
  private:
+  // One GL context, the tool's GL and one renderer for every render of this
+  // backend object (a sweep's points), so that the renderer's tables are
+  // rebuilt only when what they depend on changes. Members are destroyed in
+  // reverse order: the renderer first, while its context still exists.
+  struct Session {
+    atmosphere::HeadlessContext context;
+    EngineGl gl;
+    atmosphere::SkyRenderer renderer;
+  };
+
+  // The session, made on the first render; its context made current.
+  Result<Session*> open_session() {
+    using namespace atmosphere;  // NOLINT
+    if (session_) {
+      if (Status s = session_->context.make_current(); !s) return Error{s.message()};
+      return &*session_;
+    }
+    Result<HeadlessContext> context = HeadlessContext::create();
+    if (!context) return Error{context.message()};
+    const GlProcLoader loader = context->loader();
+    // The tool's GL and the renderer's are loaded separately, as an engine's
+    // and a library's are.
+    Result<EngineGl> gl = EngineGl::load(loader);
+    if (!gl) return Error{gl.message()};
+    Result<SkyRenderer> renderer = SkyRenderer::create(loader);
+    if (!renderer) return Error{renderer.message()};
+    session_.emplace(
+        Session{std::move(context).value(), std::move(gl).value(), std::move(renderer).value()});
+    return &*session_;
+  }
+
+ public:
+  ~GpuBackend() override {
+    // The renderer's GL objects are deleted with its context current.
+    if (session_) (void)session_->context.make_current();
+  }
+
+ private:
+  std::optional<Session> session_;
   int view_samples_ = atmosphere::DrawOptions{}.view_samples;
   std::string colour_ = "spectral";
   bool shadow_march_ = false;

@@ -92,6 +92,7 @@ Result<DemoFrameReport> DemoFrame::draw(atmosphere::SkyRenderer& renderer,
   }
   report.sky_view_built = renderer.last_report().sky_view_built;
   report.sky_view_used = renderer.last_report().sky_view_used;
+  report.draw_report = renderer.last_report();
   const atmosphere::CompositeTarget composite{composite_framebuffer_.get(), viewport, depth_.get(),
                                               atmosphere::SceneDepth::kDepthTexture};
   if (Status s = renderer.composite(scene_view, composite, composite_options); !s) {
@@ -99,6 +100,7 @@ Result<DemoFrameReport> DemoFrame::draw(atmosphere::SkyRenderer& renderer,
   }
   report.aerial_volume_built = renderer.last_report().aerial_volume_built;
   report.aerial_volume_used = renderer.last_report().aerial_volume_used;
+  report.composite_report = renderer.last_report();
   return report;
 }
 

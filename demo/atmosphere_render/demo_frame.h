@@ -27,6 +27,9 @@ struct DemoFrameReport {
   bool sky_view_used = false;
   bool aerial_volume_built = false;
   bool aerial_volume_used = false;
+  // The renderer's whole reports, after draw() and after composite().
+  atmosphere::RenderReport draw_report;
+  atmosphere::RenderReport composite_report;
 };
 
 class DemoFrame {

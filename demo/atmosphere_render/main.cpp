@@ -10,18 +10,19 @@ int main(int argc, char** argv) {
   using namespace atmosphere_render;
   CLI::App app{
       "atmosphere-render: physically based sky images, single-ray probes and the "
-      "run-time-versus-error benchmark"};
+      "run-time-versus-error benchmark and parameter sweeps"};
   app.require_subcommand(1);
   const Command render = add_render_command(app);
   const Command probe = add_probe_command(app);
   const Command bench = add_bench_command(app);
+  const Command sweep = add_sweep_command(app);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "atmosphere-render: error: " << e.what() << "\n"
-              << "Run 'atmosphere-render [render|probe|bench] --help' for the options.\n";
+              << "Run 'atmosphere-render [render|probe|bench|sweep] --help' for the options.\n";
     return kExitUsage;
   }
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     if (render.app->parsed()) return render.run();
     if (probe.app->parsed()) return probe.run();
     if (bench.app->parsed()) return bench.run();
+    if (sweep.app->parsed()) return sweep.run();
   } catch (const std::exception& e) {
     std::cerr << "atmosphere-render: error: " << e.what() << "\n";
     return kExitFailure;

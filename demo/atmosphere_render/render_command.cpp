@@ -26,13 +26,13 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "demo_scene.h"
+#include "progress_bar.h"
+#include "render_setup.h"
 
 namespace atmosphere_render {
 namespace {
 
 using atmosphere::CameraModel;
-
-constexpr int kMaxWavelengthCount = 1000;
 
 struct RenderArgs {
   AtmosphereChoice atmosphere;
@@ -61,17 +61,6 @@ struct RenderArgs {
     std::unique_ptr<Backend> backend;
   };
   std::vector<Entry> backends;
-};
-
-struct CameraChoice {
-  const char* name;
-  CameraModel model;
-  Size default_size;
-};
-constexpr CameraChoice kCameras[] = {
-    {"fisheye", CameraModel::kFisheye, {512, 512}},
-    {"perspective", CameraModel::kPerspective, {640, 360}},
-    {"equirect", CameraModel::kEquirect, {512, 256}},
 };
 
 constexpr const char* kSceneNames[] = {"none", "demo"};
@@ -114,12 +103,6 @@ std::string describe(const RenderScene& scene) {
   return "";
 }
 
-std::string camera_names() {
-  std::vector<std::string> names;
-  for (const CameraChoice& c : kCameras) names.emplace_back(c.name);
-  return join(names);
-}
-
 std::string directory_of(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
@@ -132,45 +115,6 @@ bool ends_with_png(const std::string& path) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".png";
 }
-
-// A progress bar on stderr, drawn only when stderr is a terminal, with the
-// time left estimated from the pace so far.
-class ProgressBar {
- public:
-  ProgressBar()
-      : enabled_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
-  ~ProgressBar() { finish(); }
-  void update(double fraction) {
-    if (!enabled_) return;
-    fraction = std::clamp(fraction, 0.0, 1.0);
-    const int percent = static_cast<int>(std::lround(100.0 * fraction));
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const long eta = fraction > 0.0 ? std::lround(elapsed * (1.0 - fraction) / fraction) : -1;
-    if (percent == last_percent_ && eta == last_eta_) return;
-    last_percent_ = percent;
-    last_eta_ = eta;
-    constexpr int kWidth = 40;
-    const int filled = percent * kWidth / 100;
-    char left[32] = "ETA --:--";
-    if (eta >= 0) std::snprintf(left, sizeof left, "ETA %ld:%02ld", eta / 60, eta % 60);
-    std::fprintf(stderr, "\rrendering [%s%s] %3d%% %s   ", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), percent, left);
-    std::fflush(stderr);
-    drawn_ = true;
-  }
-  void finish() {
-    if (drawn_) std::fprintf(stderr, "\r%75s\r", "");
-    drawn_ = false;
-  }
-
- private:
-  bool enabled_;
-  std::chrono::steady_clock::time_point start_;
-  bool drawn_ = false;
-  int last_percent_ = -1;
-  long last_eta_ = -2;
-};
 
 int run_render(CLI::App& app, RenderArgs& args) {
   const std::string cmd = "render";
@@ -211,58 +155,31 @@ int run_render(CLI::App& app, RenderArgs& args) {
     scene.colour = *colour;
   }
 
-  // The camera and the size. The demo scene is drawn through a projection
-  // matrix, which only the perspective camera has: it is the demo's default.
-  if (demo && app.count("--camera") == 0) args.camera = "perspective";
-  const CameraChoice* camera = nullptr;
-  for (const CameraChoice& c : kCameras) {
-    if (args.camera == c.name) camera = &c;
-  }
-  if (camera == nullptr) {
-    return usage("--camera: unknown camera '" + args.camera + "'; valid: " + camera_names());
-  }
-  if (demo && camera->model != CameraModel::kPerspective) {
-    return usage(
-        "--scene demo needs --camera perspective (the scene is rasterised through a "
-        "projection matrix, which the " +
-        args.camera + " camera has not); --scene-distance M works with any camera");
-  }
-  Size size = camera->default_size;
+  // The view, the exposure, the wavelengths and the quality level: checked and
+  // built as a sweep's points are (render_setup.h).
+  RenderSettings settings;
+  if (app.count("--camera") > 0) settings.camera = args.camera;
   if (!args.size.empty()) {
     auto parsed = parse_size(args.size, "--size");
     if (!parsed) return usage(parsed.message());
-    size = *parsed;
+    settings.size = *parsed;
   }
-
-  // Angles, altitude, exposure.
-  for (const atmosphere::Status& s : {
-           check_range("--sun-elevation", args.sun_elevation_deg, -90.0, 90.0, "degrees"),
-           check_range("--sun-azimuth", args.sun_azimuth_deg, -360.0, 360.0, "degrees"),
-           check_range("--altitude", args.altitude_m, 0.0, 1.0e9, "m"),
-           check_range("--yaw", args.yaw_deg, -360.0, 360.0, "degrees"),
-           check_range("--pitch", args.pitch_deg, -90.0, 90.0, "degrees"),
-           check_positive("--exposure", args.exposure, "exposure in cd^-1 m^2"),
-       }) {
-    if (!s) return usage(s.message());
-  }
-  if (!std::isfinite(args.fov_deg) || args.fov_deg <= 0.0 || args.fov_deg >= 180.0) {
-    return usage("--fov: " + format_number(args.fov_deg) +
-                 " is out of range; valid: (0, 180) degrees");
-  }
-
-  RenderOptions options;
-  options.exposure = args.exposure;
-  if (app.count("--scattering-orders") > 0) options.scattering_orders = args.scattering_orders;
-  if (app.count("--wavelengths") > 0) {
-    const atmosphere::Status s =
-        check_int_range("--wavelengths", args.wavelengths, 1, kMaxWavelengthCount);
-    if (!s) return usage(s.message());
-    options.wavelengths = args.wavelengths;
-  }
+  settings.fov_deg = args.fov_deg;
+  settings.yaw_deg = args.yaw_deg;
+  settings.pitch_deg = args.pitch_deg;
+  settings.altitude_m = args.altitude_m;
+  settings.sun_elevation_deg = args.sun_elevation_deg;
+  settings.sun_azimuth_deg = args.sun_azimuth_deg;
+  settings.exposure = args.exposure;
+  settings.scene = scene;
+  if (demo) settings.scene.kind = RenderScene::Kind::kDemo;
+  if (app.count("--scattering-orders") > 0) settings.scattering_orders = args.scattering_orders;
+  if (app.count("--wavelengths") > 0) settings.wavelengths = args.wavelengths;
 
   // The quality level: a preset or a configuration (--quality), or the cheapest
   // measured one within an error budget (--error-budget).
-  std::string quality_note;
+  std::optional<atmosphere::RenderQuality> budget_quality;
+  std::string budget_note;
   if (app.count("--quality") > 0 || app.count("--error-budget") > 0) {
     if (app.count("--quality") > 0 && app.count("--error-budget") > 0) {
       return usage(
@@ -279,31 +196,25 @@ int run_render(CLI::App& app, RenderArgs& args) {
       }
     }
     if (app.count("--quality") > 0) {
-      // A preset's name, or a configuration as `bench` names it (key=value ...).
-      auto quality = args.quality.find('=') == std::string::npos
-                         ? atmosphere::quality_preset(args.quality)
-                         : atmosphere::parse_render_quality(args.quality);
-      if (!quality) {
-        return usage("--quality: " + quality.message() +
-                     " (or a configuration as `bench` "
-                     "names it, e.g. \"" +
-                     atmosphere::to_string(atmosphere::RenderQuality{}) + "\")");
-      }
-      options.quality = *quality;
-      quality_note = "quality " + (args.quality.find('=') == std::string::npos
-                                       ? args.quality
-                                       : atmosphere::to_string(*quality));
+      settings.quality = args.quality;
     } else {
       auto budget = atmosphere::parse_error_budget(args.error_budget);
       if (!budget) return usage("--error-budget: " + budget.message());
       auto choice = atmosphere::pick_quality(*budget);
       if (!choice) return usage("--error-budget: " + choice.message());
-      options.quality = choice->quality;
-      quality_note = "quality for " + atmosphere::to_string(*budget) + ": " +
-                     (choice->measured.preset ? *choice->measured.preset + " = " : "") +
-                     choice->measured.config;
+      budget_quality = choice->quality;
+      budget_note = "quality for " + atmosphere::to_string(*budget) + ": " +
+                    (choice->measured.preset ? *choice->measured.preset + " = " : "") +
+                    choice->measured.config;
     }
   }
+  auto prepared = prepare_render(settings, SettingNames::kFlags);
+  if (!prepared) return usage(prepared.message());
+  RenderOptions& options = prepared->options;
+  if (budget_quality) options.quality = budget_quality;
+  const std::string quality_note = budget_quality ? budget_note : prepared->quality_note;
+  const atmosphere::SkyView& view = prepared->view;
+  const CameraModel camera_model = view.camera.model;
 
   // The backend.
   Backend* backend = nullptr;
@@ -316,9 +227,6 @@ int run_render(CLI::App& app, RenderArgs& args) {
     return usage("--backend: unknown backend '" + args.backend +
                  "'; valid: " + join(backend_names));
   }
-  // The backend sees which kind of scene comes (the demo scene itself is made
-  // once the view is known, below).
-  options.scene.kind = demo ? RenderScene::Kind::kDemo : scene.kind;
   if (const atmosphere::Status s = backend->check_options(options); !s) {
     return usage(s.message());
   }
@@ -356,34 +264,17 @@ int run_render(CLI::App& app, RenderArgs& args) {
     }
   }
 
-  if (camera->model == CameraModel::kFisheye) {
+  if (camera_model == CameraModel::kFisheye) {
     for (const char* flag : {"--fov", "--yaw", "--pitch"}) {
       if (app.count(flag) > 0)
         std::cerr << "note: " << flag << " is ignored by the fisheye camera\n";
     }
-  } else if (camera->model == CameraModel::kEquirect) {
+  } else if (camera_model == CameraModel::kEquirect) {
     for (const char* flag : {"--fov", "--pitch"}) {
       if (app.count(flag) > 0)
         std::cerr << "note: " << flag << " is ignored by the equirect camera\n";
     }
   }
-
-  atmosphere::SkyView view;
-  view.camera.model = camera->model;
-  view.camera.width = size.width;
-  view.camera.height = size.height;
-  view.camera.fov_rad = atmosphere::radians(args.fov_deg);
-  view.camera.yaw_rad = atmosphere::radians(args.yaw_deg);
-  view.camera.pitch_rad = atmosphere::radians(args.pitch_deg);
-  view.altitude_m = args.altitude_m;
-  view.sun_elevation_rad = atmosphere::radians(args.sun_elevation_deg);
-  view.sun_azimuth_rad = atmosphere::radians(args.sun_azimuth_deg);
-  if (demo) {
-    scene.kind = RenderScene::Kind::kDemo;
-    scene.demo =
-        std::make_shared<const DemoScene>(make_demo_scene(atmosphere::sun_direction(view)));
-  }
-  options.scene = scene;
 
   ProgressBar bar;
   options.progress = [&bar](double fraction) { bar.update(fraction); };
@@ -403,8 +294,9 @@ int run_render(CLI::App& app, RenderArgs& args) {
 
   char timing[64];
   std::snprintf(timing, sizeof timing, "%.2f s", seconds);
-  std::cout << args.output << ": " << size.width << "x" << size.height << " " << camera->name;
-  if (const std::string words = describe(scene); !words.empty()) std::cout << ", " << words;
+  std::cout << args.output << ": " << view.camera.width << "x" << view.camera.height << " "
+            << prepared->camera_name;
+  if (const std::string words = describe(options.scene); !words.empty()) std::cout << ", " << words;
   if (params->fog) std::cout << ", fog " << fog_mode_name(params->fog->mode);
   std::cout << ", backend " << args.backend;
   if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
