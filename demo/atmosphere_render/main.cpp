@@ -9,12 +9,13 @@
 int main(int argc, char** argv) {
   using namespace atmosphere_render;
   CLI::App app{
-      "atmosphere-render: physically based sky images, single-ray probes and the "
-      "run-time-versus-error benchmark and parameter sweeps"};
+      "atmosphere-render: physically based sky images, single-ray probes, the "
+      "run-time-versus-error benchmark, image comparison and parameter sweeps"};
   app.require_subcommand(1);
   const Command render = add_render_command(app);
   const Command probe = add_probe_command(app);
   const Command bench = add_bench_command(app);
+  const Command compare = add_compare_command(app);
   const Command sweep = add_sweep_command(app);
 
   try {
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "atmosphere-render: error: " << e.what() << "\n"
-              << "Run 'atmosphere-render [render|probe|bench|sweep] --help' for the options.\n";
+              << "Run 'atmosphere-render COMMAND --help' for a command's options.\n";
     return kExitUsage;
   }
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     if (render.app->parsed()) return render.run();
     if (probe.app->parsed()) return probe.run();
     if (bench.app->parsed()) return bench.run();
+    if (compare.app->parsed()) return compare.run();
     if (sweep.app->parsed()) return sweep.run();
   } catch (const std::exception& e) {
     std::cerr << "atmosphere-render: error: " << e.what() << "\n";
