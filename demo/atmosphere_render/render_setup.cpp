@@ -4,9 +4,11 @@
 #include <iterator>
 #include <memory>
 
+#include "atmosphere/environment_map.h"
 #include "atmosphere/quality_presets.h"
 #include "atmosphere/units.h"
 #include "demo_scene.h"
+#include "environment_output.h"
 
 namespace atmosphere_render {
 namespace {
@@ -25,6 +27,7 @@ constexpr CameraChoice kCameras[] = {
     {"fisheye", CameraModel::kFisheye, {512, 512}},
     {"perspective", CameraModel::kPerspective, {640, 360}},
     {"equirect", CameraModel::kEquirect, {512, 256}},
+    {"cubemap", CameraModel::kCubemap, kCubemapDefaultSize},
 };
 
 const CameraChoice* find_camera(const std::string& name) {
@@ -40,6 +43,7 @@ struct Name {
   const char* field;
 };
 constexpr Name kCamera{"--camera", "camera"};
+constexpr Name kSize{"--size", "size"};
 constexpr Name kFov{"--fov", "fov_deg"};
 constexpr Name kYaw{"--yaw", "yaw_deg"};
 constexpr Name kPitch{"--pitch", "pitch_deg"};
@@ -87,6 +91,15 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
                  " camera has not)" + (flags ? "; --scene-distance M works with any camera" : "")};
   }
 
+  const Size size = s.size ? *s.size : camera->default_size;
+  if (camera->model == CameraModel::kCubemap &&
+      !atmosphere::is_cross_size(size.width, size.height)) {
+    return Error{name(kSize) + ": " + std::to_string(size.width) + "x" +
+                 std::to_string(size.height) +
+                 " is not a cubemap cross; valid: 4N x 3N for faces of N pixels, e.g. 1024x768 "
+                 "or 64x48"};
+  }
+
   for (const Status& st : {
            check_range(name(kSunElevation), s.sun_elevation_deg, -90.0, 90.0, "degrees"),
            check_range(name(kSunAzimuth), s.sun_azimuth_deg, -360.0, 360.0, "degrees"),
@@ -128,8 +141,8 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
 
   atmosphere::SkyView& view = out.view;
   view.camera.model = camera->model;
-  view.camera.width = s.size ? s.size->width : camera->default_size.width;
-  view.camera.height = s.size ? s.size->height : camera->default_size.height;
+  view.camera.width = size.width;
+  view.camera.height = size.height;
   view.camera.fov_rad = atmosphere::radians(s.fov_deg);
   view.camera.yaw_rad = atmosphere::radians(s.yaw_deg);
   view.camera.pitch_rad = atmosphere::radians(s.pitch_deg);

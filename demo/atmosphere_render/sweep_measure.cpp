@@ -21,6 +21,9 @@ double measure_cone_deg(const atmosphere::Camera& camera) {
     case atmosphere::CameraModel::kFisheye:
       pitch_deg = 180.0 / std::min(camera.width, camera.height);
       break;
+    case atmosphere::CameraModel::kCubemap:  // a cross of faces width / 4 wide, 90 degrees each
+      pitch_deg = 90.0 / std::max(1, camera.width / 4);
+      break;
   }
   return std::max(kMeasureConeDeg, pitch_deg);
 }

@@ -33,7 +33,8 @@ struct ImageMeasures {
 
 // The cones' half-angle for a camera, degrees: max(kMeasureConeDeg, the angle
 // between neighbouring pixel centres: fov / width for the perspective camera,
-// 360 / width for the equirect, 180 / min(width, height) for the fisheye).
+// 360 / width for the equirect, 180 / min(width, height) for the fisheye, 90 /
+// (width / 4) for the cubemap's cross).
 double measure_cone_deg(const atmosphere::Camera& camera);
 
 // `view` is the view `image` was rendered for (its camera gives each pixel's
