@@ -353,6 +353,33 @@ TEST_F(CliSweep, KilledRunResumesToTheSameImages) {
   }
 }
 
+TEST_F(CliSweep, InterruptStopsAfterThePointBeingWrittenAndResumes) {
+  // 20 points of about 0.1 s each; SIGINT once the first record is there.
+  const std::string spec = write_spec("spec.json", R"({"camera": "equirect", "size": "128x64",
+    "quality": "colour=rgb",
+    "axes": [{"field": "sun_elevation_deg", "range": {"start": 1, "stop": 80, "count": 20}}]})");
+  const std::string out = path("out");
+  const CommandResult r = atmosphere_test::run_command(
+      "(" + shell_quote(kExe) + " sweep " + shell_quote(spec) + " -o " + shell_quote(out) +
+          " & pid=$!; while [ -z \"$(ls " + shell_quote(out + "/points") +
+          " 2>/dev/null)\" ]; do sleep 0.01; done; kill -INT $pid; wait $pid; echo \"exit=$?\")",
+      scratch_);
+  ASSERT_NE(r.out.find("exit=130"), std::string::npos) << r.out << r.err;
+  EXPECT_NE(r.err.find("interrupted after"), std::string::npos) << r.err;
+  const Json m = manifest(out + "/manifest.json");  // the manifest of what is done
+  const std::size_t done = m["points"].size();
+  EXPECT_GE(done, 1u);
+  EXPECT_LT(done, 20u);
+  EXPECT_EQ(m["missing"].size(), 20u - done);
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  const std::string resumed = run_ok(spec, out).out;
+  EXPECT_NE(resumed.find("skipped " + std::to_string(done) + " done"), std::string::npos)
+      << resumed;
+  EXPECT_EQ(manifest(out + "/manifest.json")["points"].size(), 20u);
+}
+
 TEST_F(CliSweep, ChangedSpecInTheSameDirectoryIsRefusedUnlessForced) {
   const std::string spec = write_spec("spec.json", R"({"camera": "equirect", "size": "16x8",
     "quality": "colour=rgb", "axes": [{"field": "sun_elevation_deg", "values": [10, 20]}]})");

@@ -4,6 +4,13 @@
 // and a PFM of the same view always agree; the shader's own tone-mapped output
 // matches it to +-1 of 255 (tests/test_gpu_context.cpp).
 //
+// One backend object keeps one OSMesa context, the tool's GL and one
+// SkyRenderer for all its renders (a sweep's points): each render sets the
+// atmosphere, the quality and the colour, and the renderer rebuilds only the
+// tables whose inputs changed; RenderOutput::rebuilds says what it rebuilt.
+// A render's image is the same as a fresh renderer's (tests/test_cli_sweep.cpp
+// compares a resumed sweep with an uninterrupted one byte for byte).
+//
 // A scene is drawn as an engine draws one, through the library's public API
 // only: the tool's own GL objects (engine_gl.h) in the context, then the
 // renderer's sky and composite passes over them.

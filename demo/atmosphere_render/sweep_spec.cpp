@@ -788,6 +788,33 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
   }
   if (problems.any()) return problems.error(path);
 
+  // The settings that are not swept (every swept view field at its default):
+  // a problem there is the spec's, not an axis's.
+  {
+    RenderSettings probe = settings;
+    const RenderSettings defaults;
+    for (const SweepAxis& axis : out.axes) {
+      const std::string& f = axis.field;
+      if (f == "sun_elevation_deg") probe.sun_elevation_deg = defaults.sun_elevation_deg;
+      if (f == "sun_azimuth_deg") probe.sun_azimuth_deg = defaults.sun_azimuth_deg;
+      if (f == "altitude_m") probe.altitude_m = defaults.altitude_m;
+      if (f == "yaw_deg") probe.yaw_deg = defaults.yaw_deg;
+      if (f == "pitch_deg") probe.pitch_deg = defaults.pitch_deg;
+      if (f == "fov_deg") probe.fov_deg = defaults.fov_deg;
+      if (f == "exposure") probe.exposure = defaults.exposure;
+      if (f == "quality") probe.quality = defaults.quality;
+      if (f == "wavelengths") probe.wavelengths = defaults.wavelengths;
+      if (f == "scattering_orders") probe.scattering_orders = defaults.scattering_orders;
+    }
+    auto prepared = prepare_render(probe, SettingNames::kFields, false);
+    if (!prepared) {
+      add_lines(problems, "", prepared.message());
+    } else if (Status s = backend->check_options(prepared->options); !s) {
+      add_lines(problems, "backend " + out.backend + ": ", s.message());
+    }
+    if (problems.any()) return problems.error(path);
+  }
+
   // Each axis value on its own against the base: the message names the axis.
   for (std::size_t i = 0; i < out.axes.size(); ++i) {
     const SweepAxis& axis = out.axes[i];
@@ -809,14 +836,6 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
           add_lines(problems, at + "backend " + out.backend + ": ", s.message());
         }
       }
-    }
-  }
-  if (out.axes.empty()) {
-    auto prepared = prepare_render(settings, SettingNames::kFields, false);
-    if (!prepared) {
-      add_lines(problems, "", prepared.message());
-    } else if (Status s = backend->check_options(prepared->options); !s) {
-      add_lines(problems, "backend " + out.backend + ": ", s.message());
     }
   }
   if (problems.any()) return problems.error(path);
