@@ -94,10 +94,10 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   const Size size = s.size ? *s.size : camera->default_size;
   if (camera->model == CameraModel::kCubemap &&
       !atmosphere::is_cross_size(size.width, size.height)) {
-    return Error{name(kSize) + ": " + std::to_string(size.width) + "x" +
-                 std::to_string(size.height) +
-                 " is not a cubemap cross; valid: 4N x 3N for faces of N pixels, e.g. 1024x768 "
-                 "or 64x48"};
+    return Error{
+        name(kSize) + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+        " is not a cubemap cross; valid: 4N x 3N for faces of N pixels, e.g. 1024x768 (N = "
+        "256) or 64x48 (N = 16)"};
   }
 
   for (const Status& st : {
