@@ -229,7 +229,11 @@ Status write_manifests(const std::string& dir, const SweepSpec& spec,
   return Status::ok_status();
 }
 
-std::string rebuilds_text(const RebuildTotals& t) {
+std::string rebuilds_text(const std::vector<PointRecord>& records) {
+  const bool tables = std::any_of(records.begin(), records.end(),
+                                  [](const PointRecord& r) { return r.rebuilds.has_value(); });
+  if (!records.empty() && !tables) return "nothing (the backend has no tables)";
+  const RebuildTotals t = total_rebuilds(records);
   return "transmittance " + std::to_string(t.transmittance) + ", multiple scattering " +
          std::to_string(t.multiple_scattering) + ", colour fit " + std::to_string(t.colour_fit) +
          ", sky view " + std::to_string(t.sky_view) + ", aerial volume " +
@@ -302,7 +306,7 @@ int run_merge(const SweepArgs& args, const SweepSpec& spec) {
   }
   std::cout << "sweep: merged " << records.size() << " of " << spec.points.size() << " points from "
             << args.merge.size() << " directories (" << parts << " manifest parts) into " << written
-            << "; rebuilt: " << rebuilds_text(total_rebuilds(records)) << "\n";
+            << "; rebuilt: " << rebuilds_text(records) << "\n";
   if (records.size() < spec.points.size()) {
     std::cerr << "atmosphere-render sweep: error: " << spec.points.size() - records.size()
               << " points are missing (render their shards, then merge again):";
@@ -385,6 +389,13 @@ int run_sweep(CLI::App& app, SweepArgs& args) {
   }
 
   if (merging) return run_merge(args, spec);
+  // As `render` notes: a GL fog mode acts on scene points only.
+  const atmosphere::AtmosphereParams& first = spec.atmospheres.front();
+  if (first.fog && first.fog->mode != atmosphere::FogMode::kMedium &&
+      spec.points.front().settings.scene.kind == RenderScene::Kind::kNone) {
+    std::cerr << "note: a GL fog mode (linear, exp, exp2) acts on scene points only, not on the "
+                 "sky; add \"scene\": \"demo\" to see it\n";
+  }
 
   // This run's points: the shard's block of the render order.
   std::size_t begin = 0, end = spec.render_order.size();
@@ -545,7 +556,7 @@ int run_sweep(CLI::App& app, SweepArgs& args) {
   std::snprintf(timing, sizeof timing, "%.2f s", seconds);
   std::cout << "sweep: " << records.size() << " of " << scope.size() << " points in " << dir
             << " (rendered " << rendered_count << ", skipped " << skipped << " done), " << timing
-            << "; rebuilt: " << rebuilds_text(total_rebuilds(records)) << "; " << manifests << "\n";
+            << "; rebuilt: " << rebuilds_text(records) << "; " << manifests << "\n";
   if (!failure.empty()) return runtime_error(kCommand, failure);
   if (g_stop_signal != 0) {
     std::cerr << "atmosphere-render sweep: interrupted after " << rendered_count

@@ -437,18 +437,21 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
     Result<atmosphere::FogParams> parsed = Error{""};
     if (fog.is_string()) {
       parsed = atmosphere::load_fog_file(beside_spec(path, fog.get<std::string>()));
+      if (!parsed) parsed = Error{"fog: " + parsed.message()};
     } else if (fog.is_object()) {
-      parsed = atmosphere::fog_from_json(fog.dump(), "fog");
+      parsed = atmosphere::fog_from_json(fog.dump(), "fog");  // its lines start "fog: "
     } else {
-      parsed =
-          Error{"expected a fog file's path (a string) or a fog object, got " + json_type(fog)};
+      parsed = Error{"fog: expected a fog file's path (a string) or a fog object, got " +
+                     json_type(fog)};
     }
     if (!parsed) {
-      add_lines(problems, "fog: ", parsed.message());
+      add_lines(problems, "", parsed.message());
+      base.reset();  // the axes' atmosphere fields are not looked for in it
     } else {
       base->fog = *parsed;
       if (Status s = atmosphere::validate(*base); !s) {
         add_lines(problems, "fog: does not suit the atmosphere: ", s.message());
+        base.reset();
       }
     }
   }
