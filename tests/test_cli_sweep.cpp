@@ -389,6 +389,12 @@ TEST_F(CliSweep, ChangedSpecInTheSameDirectoryIsRefusedUnlessForced) {
     "size": "16x8", "quality": "colour=rgb",
     "axes": [{"field": "sun_elevation_deg", "values": [10, 20]}]})");
   EXPECT_NE(run_ok(spec, path("out")).out.find("skipped 2 done"), std::string::npos);
+  // A format added: the same images, so not refused; the points lacking it are
+  // rendered again.
+  write_spec("spec.json", R"({"camera": "equirect", "size": "16x8", "quality": "colour=rgb",
+    "outputs": ["pfm"], "axes": [{"field": "sun_elevation_deg", "values": [10, 20]}]})");
+  EXPECT_NE(run_ok(spec, path("out")).out.find("rendered 2, skipped 0"), std::string::npos);
+  EXPECT_TRUE(fs::exists(path("out/0001_sun_elevation_deg=20.pfm")));
   write_spec("spec.json", R"({"camera": "equirect", "size": "16x8", "quality": "colour=rgb",
     "axes": [{"field": "sun_elevation_deg", "values": [10, 25]}]})");
   const CommandResult r = sweep(shell_quote(spec) + " -o " + shell_quote(path("out")));

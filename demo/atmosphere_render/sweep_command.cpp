@@ -295,7 +295,7 @@ int run_merge(const SweepArgs& args, const SweepSpec& spec) {
     // done if their record and files are there.
     for (const SweepPoint& point : spec.points) {
       if (have.count(point.index) > 0) continue;
-      if (auto r = done_record(dir, point.name, spec.hash)) take(std::move(*r), dir);
+      if (auto r = done_record(dir, point.name, spec.hash, spec.formats)) take(std::move(*r), dir);
     }
   }
   std::vector<std::size_t> scope(spec.points.size());
@@ -421,7 +421,8 @@ int run_sweep(CLI::App& app, SweepArgs& args) {
     std::size_t done = 0;
     for (std::size_t p : scope) {
       const SweepPoint& point = spec.points[p];
-      const bool is_done = !dir.empty() && done_record(dir, point.name, spec.hash).has_value();
+      const bool is_done =
+          !dir.empty() && done_record(dir, point.name, spec.hash, spec.formats).has_value();
       done += is_done ? 1 : 0;
       std::cout << point.index << " " << point.name << " " << parameters_text(point.parameters)
                 << (is_done ? " [done]" : "") << "\n";
@@ -450,7 +451,7 @@ int run_sweep(CLI::App& app, SweepArgs& args) {
   std::vector<std::size_t> todo;
   for (std::size_t p : scope) {
     std::optional<PointRecord> r;
-    if (!checking) r = done_record(dir, spec.points[p].name, spec.hash);
+    if (!checking) r = done_record(dir, spec.points[p].name, spec.hash, spec.formats);
     if (r) {
       records.push_back(std::move(*r));
     } else {

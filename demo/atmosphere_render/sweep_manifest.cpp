@@ -125,7 +125,8 @@ std::string record_path(const std::string& dir, const std::string& name) {
 }
 
 std::optional<PointRecord> done_record(const std::string& dir, const std::string& name,
-                                       const std::string& spec_hash) {
+                                       const std::string& spec_hash,
+                                       const std::vector<std::string>& formats) {
   const std::string path = record_path(dir, name);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
@@ -135,6 +136,9 @@ std::optional<PointRecord> done_record(const std::string& dir, const std::string
   if (j.is_discarded()) return std::nullopt;
   Result<PointRecord> record = record_from_json(j);
   if (!record || record->spec_hash != spec_hash || record->name != name) return std::nullopt;
+  for (const std::string& format : formats) {
+    if (record->files.count(format) == 0) return std::nullopt;  // a format added since
+  }
   for (const auto& [format, file] : record->files) {
     if (!std::filesystem::exists(dir + "/" + file, ec)) return std::nullopt;
   }

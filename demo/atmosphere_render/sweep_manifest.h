@@ -48,10 +48,12 @@ atmosphere::Result<PointRecord> record_from_json(const nlohmann::ordered_json& j
 
 // Where a point's record lives in a sweep's directory.
 std::string record_path(const std::string& dir, const std::string& name);
-// The record of `name` in `dir`, if it is there, of `spec_hash` and every file
-// it lists exists: the point is done.
+// The record of `name` in `dir` if the point is done: the record is there, of
+// `spec_hash`, it lists a file of every format in `formats`, and every file it
+// lists exists.
 std::optional<PointRecord> done_record(const std::string& dir, const std::string& name,
-                                       const std::string& spec_hash);
+                                       const std::string& spec_hash,
+                                       const std::vector<std::string>& formats);
 
 struct ShardChoice {
   int index = 1;  // 1-based

@@ -163,7 +163,9 @@ bool split_path(const std::string& path, std::vector<std::string>* tokens) {
       const std::size_t close = path.find(']', i);
       if (close == std::string::npos || close == i + 1) return false;
       const std::string digits = path.substr(i + 1, close - i - 1);
-      if (digits.find_first_not_of("0123456789") != std::string::npos) return false;
+      if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) {
+        return false;
+      }
       tokens->push_back("[" + digits);
       i = close;
       if (i + 1 < path.size() && path[i + 1] != '.' && path[i + 1] != '[') return false;
