@@ -465,6 +465,7 @@ TEST_F(CliSweep, BadSpecsFailCleanlyAndWriteNothing) {
                                   {"field": "yaw_deg", "values": [1]}]})",
        {"axes[1] (yaw_deg)", "earlier axis"}},
       {"{" + base + R"(, "check": {"thresholds": "mean=often"}})", {"check.thresholds"}},
+      {"{" + base + R"(, "sun_disk": "no"})", {"sun_disk: expected true or false"}},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string spec = write_spec("bad" + std::to_string(i) + ".json", cases[i].spec);

@@ -1,6 +1,6 @@
 // The snapshot check of atmosphere-render (demo/atmosphere_render/snapshot_check.h):
-// thresholds parsed strictly from text and JSON; a check against float (PFM) and
-// PNG goldens passes on its own golden, fails a changed image with the documented
+// thresholds parsed strictly from text and JSON; a check against float (PFM, EXR,
+// HDR) and PNG goldens passes on its own golden, fails a changed image with the documented
 // failure lines and writes the actual and diff images (the diff's colour scale as
 // documented), reports a missing golden and a size mismatch; the text and JSON
 // reports; and the derivation of the default thresholds: noise at ten times the
@@ -216,7 +216,7 @@ TEST_F(SnapshotCheck, FailureImagePathsAreBesideTheGolden) {
 
 TEST_F(SnapshotCheck, PassesOnItsOwnGoldenInEachFormat) {
   const Image image = sky();
-  for (const char* name : {"a.pfm", "a.png"}) {
+  for (const char* name : {"a.pfm", "a.png", "a.exr", "a.hdr"}) {
     ASSERT_TRUE(update_snapshot(image, path(name)).ok());
     const SnapshotOutcome o = check_snapshot("a", image, path(name), {});
     EXPECT_TRUE(o.passed()) << name << ": " << snapshot_report_text({o}, {});
@@ -225,12 +225,14 @@ TEST_F(SnapshotCheck, PassesOnItsOwnGoldenInEachFormat) {
     EXPECT_EQ(o.difference.max_relative_luminance_error, 0.0) << name;
     EXPECT_EQ(o.difference.max_delta_e2000, 0.0) << name;
     EXPECT_EQ(o.difference.alpha_mismatches, 0) << name;
-    // A PFM has no alpha: every pixel is compared; a PNG keeps the corners out.
-    EXPECT_EQ(o.difference.pixels, std::string(name) == "a.png" ? 24 * 16 - 4 : 24 * 16);
+    // PFM and HDR have no alpha: every pixel is compared; PNG and EXR keep the
+    // corners out.
+    const bool mask = std::string(name) == "a.png" || std::string(name) == "a.exr";
+    EXPECT_EQ(o.difference.pixels, mask ? 24 * 16 - 4 : 24 * 16) << name;
     EXPECT_TRUE(o.actual_path.empty());
     EXPECT_TRUE(o.diff_path.empty());
   }
-  EXPECT_EQ(entries(), (Names{"a.pfm", "a.png"}));
+  EXPECT_EQ(entries(), (Names{"a.exr", "a.hdr", "a.pfm", "a.png"}));
 }
 
 TEST_F(SnapshotCheck, ChangedImageFailsAndWritesTheActualAndTheDiff) {
@@ -303,7 +305,7 @@ TEST_F(SnapshotCheck, DiffColourScale) {
   test.pixels[2] *= glm::vec4(1.015f, 1.015f, 1.015f, 1.0f);
   test.pixels[3] *= glm::vec4(1.04f, 1.04f, 1.04f, 1.0f);
   test.pixels[4].w = 0.0f;
-  const atmosphere::Srgb8Image d = snapshot_diff_image(test, reference, false, 0.01);
+  const atmosphere::Srgb8Image d = snapshot_diff_image(test, reference, 0.01);
   const auto rgb = [&](int x) {
     const std::uint8_t* p = d.at(x, 0);
     return std::vector<int>{p[0], p[1], p[2]};
@@ -318,7 +320,7 @@ TEST_F(SnapshotCheck, DiffColourScale) {
   EXPECT_EQ(rgb(4), (std::vector<int>{255, 0, 255}));
   EXPECT_EQ(rgb(5), (std::vector<int>{0, 0, 96}));
   // A scale of 0 (an exact match demanded): red wherever the error is > 0.
-  const atmosphere::Srgb8Image exact = snapshot_diff_image(test, reference, false, 0.0);
+  const atmosphere::Srgb8Image exact = snapshot_diff_image(test, reference, 0.0);
   EXPECT_EQ(exact.at(0, 0)[0], 0);
   EXPECT_EQ(exact.at(1, 0)[0], 255);
   EXPECT_EQ(exact.at(1, 0)[1], 0);
@@ -519,9 +521,10 @@ Image with_noise(const Image& image, double amplitude, unsigned seed) {
 TEST_F(SnapshotCheck, NoiseTenTimesTheGoldenTestsBoundPassesTheDefaults) {
   // The golden tests (tests/support/golden.h) allow 1e-3 relative on 99.5% of the
   // pixels between platforms; here every channel of every pixel moves by up to
-  // 3e-3, which also rounds a few percent of the PNG's 8-bit values one step.
+  // 3e-3, which also rounds a few percent of the PNG's 8-bit values (and of the
+  // HDR's shared-exponent mantissas) one step.
   const Image image = sky(64, 48);
-  for (const char* name : {"n.pfm", "n.png"}) {
+  for (const char* name : {"n.pfm", "n.png", "n.exr", "n.hdr"}) {
     ASSERT_TRUE(update_snapshot(image, path(name)).ok());
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const SnapshotOutcome o = check_snapshot("n", with_noise(image, 3e-3, seed), path(name), {});
@@ -534,40 +537,53 @@ TEST_F(SnapshotCheck, NoiseTenTimesTheGoldenTestsBoundPassesTheDefaults) {
 }
 
 TEST(SnapshotQuantisation, OneEightBitStepCostsWhatTheDocsSay) {
-  // A grey of code v and the grey with some of its channels one code higher, as
-  // display-linear values: the relative luminance error (floor 1e-2, as the check
-  // compares PNGs) and the CIEDE2000 of that step. docs/snapshot_checks.md quotes
-  // the worst cases: 6.1% (at the floor, code 26), 1.7% at codes >= 128, and a
-  // CIEDE2000 of 1.22 (one channel of a dark grey).
+  // A colour of 8-bit codes and the colour with some of its channels one code
+  // higher, as display-linear values: the relative luminance error (floor 1e-2,
+  // as the check compares PNGs) and the CIEDE2000 of that step.
+  // docs/snapshot_checks.md quotes the worst cases over all 2^24 colours: 6.2%
+  // (near the floor), 1.7% where every channel is >= 128, 1.25 CIEDE2000 (the
+  // green channel of a dark grey). Here: the grey axis, where the luminance and
+  // the CIEDE2000 worst cases lie within 0.2% and 0.03, and a coarse grid.
   const double floor = atmosphere::CompareOptions{}.luminance_floor;
-  const auto decode = [](int code) {  // TODO(hdr merge): atmosphere::srgb_decode
-    const double x = code / 255.0;
-    return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
-  };
+  const auto decode = [](int code) { return atmosphere::srgb_decode(code / 255.0); };
   const glm::dvec3 white = atmosphere::d65_white_xyz();
   const auto lab = [&](const glm::dvec3& rgb) {
     return atmosphere::xyz_to_lab(atmosphere::linear_srgb_to_xyz(rgb), white);
   };
-  double worst_rel = 0.0, worst_rel_bright = 0.0, worst_de = 0.0;
-  for (int v = 0; v < 255; ++v) {
-    const glm::dvec3 grey(decode(v));
+  struct Worst {
+    double rel = 0.0, rel_bright = 0.0, de = 0.0;
+  };
+  const auto step_from = [&](int r, int g, int b, Worst& w) {
+    const int code[3] = {r, g, b};
+    const glm::dvec3 c(decode(r), decode(g), decode(b));
     for (int mask = 1; mask < 8; ++mask) {
-      glm::dvec3 step = grey;
-      for (int c = 0; c < 3; ++c) {
-        if (mask & (1 << c)) step[c] = decode(v + 1);
+      glm::dvec3 s = c;
+      for (int i = 0; i < 3; ++i) {
+        if (mask & (1 << i)) s[i] = decode(code[i] + 1);
       }
-      const double e = atmosphere::relative_luminance_error(step, grey, floor);
-      worst_rel = std::max(worst_rel, e);
-      if (v >= 128) worst_rel_bright = std::max(worst_rel_bright, e);
-      worst_de = std::max(worst_de, atmosphere::ciede2000(lab(grey), lab(step)));
+      const double e = atmosphere::relative_luminance_error(s, c, floor);
+      w.rel = std::max(w.rel, e);
+      if (std::min({r, g, b}) >= 128) w.rel_bright = std::max(w.rel_bright, e);
+      w.de = std::max(w.de, atmosphere::ciede2000(lab(c), lab(s)));
+    }
+  };
+  Worst grey;
+  for (int v = 0; v < 255; ++v) step_from(v, v, v, grey);
+  EXPECT_NEAR(grey.rel, 0.061, 0.0005);
+  EXPECT_NEAR(grey.rel_bright, 0.017, 0.0005);
+  EXPECT_NEAR(grey.de, 1.225, 0.0005);
+  Worst grid;
+  for (int r = 0; r < 255; r += 6) {
+    for (int g = 1; g < 255; g += 6) {
+      for (int b = 2; b < 255; b += 6) step_from(r, g, b, grid);
     }
   }
-  EXPECT_NEAR(worst_rel, 0.061, 0.0005);
-  EXPECT_NEAR(worst_rel_bright, 0.017, 0.0005);
-  EXPECT_NEAR(worst_de, 1.225, 0.0005);
-  // The p99 defaults hold one step everywhere but the darkest codes' luminance.
-  EXPECT_GT(SnapshotThresholds{}.p99, worst_rel_bright);
-  EXPECT_GT(SnapshotThresholds{}.p99_de, worst_de);
+  EXPECT_LE(grid.rel, 0.0625);
+  EXPECT_LE(grid.rel_bright, 0.0171);
+  EXPECT_LE(grid.de, 1.2465);
+  // The p99 defaults hold one step everywhere but near the luminance floor.
+  EXPECT_GT(SnapshotThresholds{}.p99, 0.0171);
+  EXPECT_GT(SnapshotThresholds{}.p99_de, 1.2465);
 }
 
 }  // namespace

@@ -138,8 +138,8 @@ Result<Image> render_demo_scene(const Frame& f, const DemoScene& scene, bool* re
   *reversed_z = frame->reversed_z();
   Result<DemoFrameReport> drawn = frame->draw(f.renderer, f.view, f.draw, f.composite);
   if (!drawn) return Error{drawn.message()};
-  note_rebuilds(drawn->draw_report, f.rebuilds);
-  note_rebuilds(drawn->composite_report, f.rebuilds);
+  note_rebuilds(drawn->sky, f.rebuilds);
+  note_rebuilds(drawn->composite, f.rebuilds);
   return frame->read();
 }
 
@@ -204,6 +204,7 @@ class GpuBackend final : public Backend {
     Rebuilds rebuilds;
     Frame frame{(*session)->gl, renderer, view, {}, {}, &rebuilds};
     frame.draw.exposure = options.exposure;
+    frame.draw.sun_disk = options.sun_disk;
     quality.apply(frame.draw);
     frame.draw.shadow = shadow;
     quality.apply(frame.composite);

@@ -58,6 +58,7 @@ struct RenderArgs {
   std::string error_budget;  // --error-budget
   std::string scattering_orders;
   EnvironmentArgs environment;  // --cubemap-faces, --sh-irradiance
+  bool no_sun_disk = false;
 
   struct Entry {
     BackendInfo info;
@@ -174,6 +175,7 @@ int run_render(CLI::App& app, RenderArgs& args) {
   settings.sun_elevation_deg = args.sun_elevation_deg;
   settings.sun_azimuth_deg = args.sun_azimuth_deg;
   settings.exposure = args.exposure;
+  settings.sun_disk = !args.no_sun_disk;
   settings.scene = scene;
   if (demo) settings.scene.kind = RenderScene::Kind::kDemo;
   if (app.count("--scattering-orders") > 0) settings.scattering_orders = args.scattering_orders;
@@ -304,7 +306,8 @@ int run_render(CLI::App& app, RenderArgs& args) {
   if (!written) return runtime_error(cmd, written.message());
   if (!args.environment.sh_file.empty()) {
     const atmosphere::Status sh =
-        write_sh_irradiance(args.environment.sh_file, out.image, view.camera);
+        write_sh_irradiance(args.environment.sh_file, out.image, view,
+                            params->sun_angular_radius_rad, options.sun_disk);
     if (!sh) return runtime_error(cmd, sh.message());
   }
 
@@ -315,6 +318,7 @@ int run_render(CLI::App& app, RenderArgs& args) {
             << prepared->camera_name;
   if (const std::string words = describe(options.scene); !words.empty()) std::cout << ", " << words;
   if (params->fog) std::cout << ", fog " << fog_mode_name(params->fog->mode);
+  if (args.no_sun_disk) std::cout << ", no sun disk";
   std::cout << ", backend " << args.backend;
   if (!out.summary.empty()) std::cout << " (" << out.summary << ")";
   if (!quality_note.empty()) std::cout << ", " << quality_note;
@@ -380,6 +384,10 @@ Command add_render_command(CLI::App& parent) {
   app->add_option("--sh-irradiance", args->environment.sh_file,
                   "With --camera equirect or cubemap: also write FILE.json, the sky's irradiance "
                   "(and radiance) as 9 spherical-harmonic coefficients per linear sRGB channel")
+      ->group(environment_group);
+  app->add_flag("--no-sun-disk", args->no_sun_disk,
+                "Leave the sun disk out (the sky alone: an environment map for an engine that "
+                "lights with its own sun)")
       ->group(environment_group);
   const std::string scene_group = "Scene and fog";
   app->add_option("--scene", args->scene,

@@ -119,6 +119,7 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   out.camera_name = camera_name;
   RenderOptions& options = out.options;
   options.exposure = s.exposure;
+  options.sun_disk = s.sun_disk;
   options.scattering_orders = s.scattering_orders;
   if (s.wavelengths) {
     const Status st = check_int_range(name(kWavelengths), *s.wavelengths, 1, kMaxWavelengthCount);

@@ -29,6 +29,7 @@ struct RenderSettings {
   double sun_elevation_deg = 10.0;                 // [-90, 90]
   double sun_azimuth_deg = 0.0;                    // [-360, 360]
   double exposure = atmosphere::kDefaultExposure;  // cd^-1 m^2, > 0
+  bool sun_disk = true;                            // false: the sky without the sun's disk
   // The scene in front of the sky: kNone, kDistance (distance_m and colour
   // checked by the caller) or kDemo (built here, for the view's sun).
   RenderScene scene;

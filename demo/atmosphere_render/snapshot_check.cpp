@@ -303,40 +303,13 @@ std::string snapshot_diff_path(const std::string& golden_path) {
       .string();
 }
 
-Result<Image> read_snapshot_image(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".pfm") return atmosphere::read_pfm(path);
-  if (ext == ".png") {
-    Result<atmosphere::Srgb8Image> png = atmosphere::read_png(path, 4);
-    if (!png) return Error{png.message()};
-    const auto decode = [](std::uint8_t code) {
-      const double v = code / 255.0;
-      return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-    };
-    Image image(png->width, png->height);
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        const std::uint8_t* p = png->at(x, y);
-        image.at(x, y) = glm::vec4(decode(p[0]), decode(p[1]), decode(p[2]), p[3] / 255.0);
-      }
-    }
-    return image;
-  }
-  std::string valid;
-  for (const std::string& e : atmosphere::image_file_extensions()) {
-    valid += (valid.empty() ? "" : ", ") + e;
-  }
-  return Error{"cannot read '" + path + "': unknown image file extension '" + ext +
-               "'; valid: " + valid};
-}
-
 Result<Image> as_stored(const Image& image, const std::string& extension, double png_exposure) {
   const std::string path = temporary_path(extension);
   if (Status s = atmosphere::write_image(path, image, png_exposure); !s) {
     return Error{"cannot prepare the image as a " + extension +
                  " file would hold it: " + s.message()};
   }
-  Result<Image> stored = read_snapshot_image(path);
+  Result<Image> stored = atmosphere::read_image(path);
   remove_stale(path);
   return stored;
 }
@@ -366,8 +339,7 @@ SnapshotOutcome compare_snapshot_images(const std::string& name, const Image& te
 }
 
 atmosphere::Srgb8Image snapshot_diff_image(const Image& test, const Image& reference,
-                                           bool display_values, double scale) {
-  (void)display_values;  // the luminance floor is the same number in either unit
+                                           double scale) {
   const double floor = atmosphere::CompareOptions{}.luminance_floor;
   atmosphere::Srgb8Image diff(reference.width, reference.height, 3);
   const auto code = [](double v) {
@@ -418,7 +390,7 @@ SnapshotOutcome check_snapshot(const std::string& name, const Image& actual,
     out.golden_missing = true;
     out.failures.push_back("no golden image '" + golden_path +
                            "' (run with --update to create it)");
-  } else if (Result<Image> read = read_snapshot_image(golden_path); !read) {
+  } else if (Result<Image> read = atmosphere::read_image(golden_path); !read) {
     out.failures.push_back("the golden cannot be read: " + read.message());
   } else if (Result<Image> as_file = as_stored(actual, lower_extension(golden_path), png_exposure);
              !as_file) {
@@ -450,8 +422,8 @@ SnapshotOutcome check_snapshot(const std::string& name, const Image& actual,
     }
   }
   if (golden && stored && !out.size_mismatch) {
-    const Status written = atmosphere::write_png(
-        diff_path, snapshot_diff_image(*stored, *golden, out.display_values, t.p99));
+    const Status written =
+        atmosphere::write_png(diff_path, snapshot_diff_image(*stored, *golden, t.p99));
     if (written.ok()) {
       out.diff_path = diff_path;
     } else if (out.error.empty()) {
@@ -566,10 +538,10 @@ std::string snapshot_report_json(const std::vector<SnapshotOutcome>& outcomes,
 int snapshot_exit_code(const std::vector<SnapshotOutcome>& outcomes) {
   bool differ = false;
   for (const SnapshotOutcome& o : outcomes) {
-    if (!o.error.empty()) return 1;
+    if (!o.error.empty()) return kExitFailure;
     differ = differ || !o.failures.empty();
   }
-  return differ ? kExitImagesDiffer : 0;
+  return differ ? kExitImagesDiffer : kExitOk;
 }
 
 }  // namespace atmosphere_render

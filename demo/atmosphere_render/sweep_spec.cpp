@@ -48,7 +48,8 @@ const std::vector<std::string>& top_level_keys() {
                                                 "axes",
                                                 "combine",
                                                 "check",
-                                                "contact_sheet"};
+                                                "contact_sheet",
+                                                "sun_disk"};
   return keys;
 }
 
@@ -70,9 +71,9 @@ constexpr ViewField kViewFields[] = {
     {"scattering_orders", AxisClass::kQuality, ViewField::Type::kOrders},
 };
 // Keys set once for the whole sweep.
-constexpr const char* kFixedKeys[] = {"description", "preset", "params",       "fog",     "camera",
-                                      "size",        "scene",  "backend",      "outputs", "axes",
-                                      "combine",     "check",  "contact_sheet"};
+constexpr const char* kFixedKeys[] = {"description", "preset", "params",        "fog",     "camera",
+                                      "size",        "scene",  "backend",       "outputs", "axes",
+                                      "combine",     "check",  "contact_sheet", "sun_disk"};
 
 const ViewField* find_view_field(const std::string& key) {
   for (const ViewField& f : kViewFields) {
@@ -481,6 +482,13 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
   if (backend == nullptr) {
     problems.add("backend: unknown backend " + in_quotes(out.backend) +
                  "; valid: " + join(backend_names));
+  }
+  if (spec.contains("sun_disk")) {
+    if (!spec["sun_disk"].is_boolean()) {
+      problems.add("sun_disk: expected true or false, got " + json_type(spec["sun_disk"]));
+    } else {
+      settings.sun_disk = spec["sun_disk"].get<bool>();
+    }
   }
   for (const ViewField& field : kViewFields) {
     if (!spec.contains(field.key)) continue;
