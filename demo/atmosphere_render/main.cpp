@@ -9,13 +9,14 @@
 int main(int argc, char** argv) {
   using namespace atmosphere_render;
   CLI::App app{
-      "atmosphere-render: physically based sky images, single-ray probes and the "
-      "run-time-versus-error benchmark"};
+      "atmosphere-render: physically based sky images, single-ray probes, the "
+      "run-time-versus-error benchmark, image comparison and parameter sweeps"};
   app.require_subcommand(1);
   const Command render = add_render_command(app);
   const Command probe = add_probe_command(app);
   const Command bench = add_bench_command(app);
   const Command compare = add_compare_command(app);
+  const Command sweep = add_sweep_command(app);
 
   try {
     app.parse(argc, argv);
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     if (probe.app->parsed()) return probe.run();
     if (bench.app->parsed()) return bench.run();
     if (compare.app->parsed()) return compare.run();
+    if (sweep.app->parsed()) return sweep.run();
   } catch (const std::exception& e) {
     std::cerr << "atmosphere-render: error: " << e.what() << "\n";
     return kExitFailure;
