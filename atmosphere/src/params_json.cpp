@@ -739,6 +739,15 @@ Status parse_document(std::string_view text, std::string_view source, const std:
   return Status::ok_status();
 }
 
+}  // namespace
+
+Status check_json_syntax(std::string_view text, std::string_view source) {
+  Json document;
+  return parse_document(text, source, "", &document);
+}
+
+namespace {
+
 // The steps every document of the format goes through: parse (root: the
 // document's own path), read the structure into a T with `read`, then check its
 // values with `check`. Only a structurally correct document is checked.

@@ -99,51 +99,14 @@ std::string short_json(const Json& j) {
   return text;
 }
 
-// 1-based line and column of byte `offset` (columns count UTF-8 code points),
-// as the parameter files' messages give them.
-std::string location(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < offset; ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') {
-      ++line;
-      column = 1;
-    } else if ((c & 0xC0) != 0x80) {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-// Parses strictly: malformed text names its line and column, a key given twice
-// in one object is an error.
-Status parse_strict(const std::string& text, Json* out) {
-  std::vector<std::set<std::string>> keys;
-  std::vector<std::string> duplicates;
-  const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
-    if (event == Json::parse_event_t::object_start) keys.emplace_back();
-    if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    if (event == Json::parse_event_t::key && !keys.empty()) {
-      const std::string key = parsed.get<std::string>();
-      if (!keys.back().insert(key).second) duplicates.push_back(key);
-    }
-    return true;
-  };
+// Parses strictly: the parameter files' syntax check (malformed text names its
+// line and column, a key given twice in one object is an error), then nlohmann.
+Status parse_strict(const std::string& text, const std::string& source, Json* out) {
+  if (Status s = atmosphere::check_json_syntax(text, source); !s) return s;
   try {
-    *out = Json::parse(text, callback);
-  } catch (const Json::parse_error& e) {
-    const std::size_t offset = e.byte > 0 ? static_cast<std::size_t>(e.byte - 1) : 0;
-    std::string what = e.what();
-    const std::size_t colon = what.find(": ", what.find("column "));
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    return Error{"malformed JSON at " + location(text, offset) + ": " + what};
-  } catch (const Json::exception& e) {
-    return Error{std::string("malformed JSON: ") + e.what()};
-  }
-  if (!duplicates.empty()) {
-    return Error{"the key " + in_quotes(duplicates.front()) +
-                 " appears twice in one object (each key at most once)"};
+    *out = Json::parse(text);
+  } catch (const Json::exception& e) {  // not expected after the check
+    return Error{source + ": malformed JSON: " + e.what()};
   }
   return Status::ok_status();
 }
@@ -393,7 +356,7 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
   const Result<std::string> text = read_text(path);
   if (!text) return Error{text.message()};
   Json spec;
-  if (Status s = parse_strict(*text, &spec); !s) return Error{path + ": " + s.message()};
+  if (Status s = parse_strict(*text, path, &spec); !s) return Error{s.message()};
   Problems problems;
   if (!spec.is_object()) {
     problems.add("the spec must be a JSON object, got " + json_type(spec));

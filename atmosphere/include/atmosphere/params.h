@@ -77,4 +77,10 @@ std::string params_to_json(const AtmosphereParams& params);
 Result<FogParams> fog_from_json(std::string_view text, std::string_view source = "fog");
 Result<FogParams> load_fog_file(const std::string& path);
 
+// The JSON syntax check the parameter files get, for the tools' own JSON files
+// (e.g. a sweep's spec): `text` is one well-formed document (else the line and
+// column of the problem) with no key twice in one object (else each duplicate's
+// path), every line of the message prefixed by `source`.
+Status check_json_syntax(std::string_view text, std::string_view source);
+
 }  // namespace atmosphere
