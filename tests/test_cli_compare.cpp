@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "atmosphere/image_io.h"
+#include "support/cli_test.h"
 #include "support/run_command.h"
 
 namespace {
@@ -48,35 +49,17 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-class CliCompare : public ::testing::Test {
+class CliCompare : public atmosphere_test::CliTest {
  protected:
-  void SetUp() override {
-    if (kExe.empty()) GTEST_SKIP() << "atmosphere-render is not built";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(ATMOSPHERE_TEST_OUTPUT_DIR) / "cli_compare" / info->name()).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    scratch_ = dir_ + ".scratch";
-  }
-  std::string out(const std::string& name) const { return dir_ + "/" + name; }
+  CliCompare() : CliTest(kExe, "cli_compare", "atmosphere-render is not built") {}
   // Writes `image` as dir/name (by the extension; a PNG at exposure 4e-4).
   std::string write(const std::string& name, const Image& image) {
     EXPECT_TRUE(atmosphere::write_image(out(name), image).ok()) << name;
     return out(name);
   }
   CommandResult compare(const std::string& a, const std::string& b, const std::string& flags = "") {
-    return atmosphere_test::run_command(
-        shell_quote(kExe) + " compare " + shell_quote(a) + " " + shell_quote(b) + " " + flags,
-        scratch_);
+    return run_tool("compare " + shell_quote(a) + " " + shell_quote(b) + " " + flags);
   }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  std::string dir_;
-  std::string scratch_;
 };
 
 TEST_F(CliCompare, IdenticalImagesHoldInEveryFormat) {

@@ -24,6 +24,7 @@
 #include "atmosphere/units.h"
 #include "demo_scene.h"
 #include "scene_camera.h"
+#include "support/cli_test.h"
 #include "support/run_command.h"
 
 namespace {
@@ -69,16 +70,10 @@ glm::dvec3 radiance(const std::uint8_t* p, double exposure) {
   return out;
 }
 
-class CliDemo : public ::testing::Test {
+class CliDemo : public atmosphere_test::CliTest {
  protected:
-  void SetUp() override {
-    if (kExe.empty()) GTEST_SKIP() << "atmosphere-demo is not built (needs GLFW and Dear ImGui)";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(ATMOSPHERE_TEST_OUTPUT_DIR) / "cli_demo" / info->name()).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    scratch_ = dir_ + ".scratch";
-  }
+  CliDemo()
+      : CliTest(kExe, "cli_demo", "atmosphere-demo is not built (needs GLFW and Dear ImGui)") {}
 
   // The demo in a fresh virtual X server of the window's size.
   CommandResult run_on_xvfb(const std::string& args) {
@@ -86,15 +81,9 @@ class CliDemo : public ::testing::Test {
       ADD_FAILURE() << "xvfb-run is not installed (Debian: xvfb xauth; scripts/setup.sh)";
       return {};
     }
-    return atmosphere_test::run_command("xvfb-run -a -s '-screen 0 " + std::to_string(kWidth) +
-                                            "x" + std::to_string(kHeight) + "x24' " +
-                                            shell_quote(kExe) + args,
-                                        scratch_);
+    return run_tool(args, "xvfb-run -a -s '-screen 0 " + std::to_string(kWidth) + "x" +
+                              std::to_string(kHeight) + "x24' ");
   }
-  CommandResult run_plain(const std::string& prefix, const std::string& args) {
-    return atmosphere_test::run_command(prefix + shell_quote(kExe) + args, scratch_);
-  }
-  std::string out(const std::string& name) const { return dir_ + "/" + name; }
 
   atmosphere::Srgb8Image screenshot(const std::string& args, const std::string& name) {
     const CommandResult r = run_on_xvfb(kScripted + args + " --screenshot " + out(name));
@@ -106,9 +95,6 @@ class CliDemo : public ::testing::Test {
     EXPECT_EQ(image->height, kHeight);
     return *image;
   }
-
-  std::string dir_;
-  std::string scratch_;
 };
 
 TEST_F(CliDemo, HighSunSkyIsBrighterAtTheHorizonAndBluerAtTheZenith) {
@@ -338,7 +324,7 @@ TEST_F(CliDemo, BadFlagsExit2NamingTheFlag) {
       {" --no-such-flag", {"--no-such-flag"}},
   };
   for (const Case& c : cases) {
-    const CommandResult r = run_plain("", c.args);
+    const CommandResult r = run_tool(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     for (const std::string& part : c.message) {
       EXPECT_NE(r.err.find(part), std::string::npos) << c.args << ": '" << part << "' not in\n"
@@ -349,8 +335,8 @@ TEST_F(CliDemo, BadFlagsExit2NamingTheFlag) {
 }
 
 TEST_F(CliDemo, NoDisplayExits1WithHowToRunHeadless) {
-  const CommandResult r = run_plain("env -u DISPLAY -u WAYLAND_DISPLAY ",
-                                    " --frames 1 --screenshot " + out("none.png"));
+  const CommandResult r =
+      run_tool(" --frames 1 --screenshot " + out("none.png"), "env -u DISPLAY -u WAYLAND_DISPLAY ");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;

@@ -22,6 +22,7 @@
 #include "atmosphere/quality_presets.h"
 #include "atmosphere/units.h"
 #include "demo_scene.h"
+#include "support/cli_test.h"
 #include "support/run_command.h"
 
 namespace {
@@ -31,32 +32,12 @@ using atmosphere_test::CommandResult;
 using atmosphere_test::shell_quote;
 
 const std::string kExe = ATMOSPHERE_RENDER_EXE;
-// The reference backend with few wavelengths and quadrature nodes keeps each
-// render well under a second.
-const std::string kFast =
-    " --backend reference --wavelengths 8 --view-samples 48 --shadow-samples 24 --threads 2";
+const std::string& kFast = atmosphere_test::kFastReferenceFlags;
 
-class CliRender : public ::testing::Test {
+class CliRender : public atmosphere_test::CliTest {
  protected:
-  void SetUp() override {
-    if (kExe.empty()) GTEST_SKIP() << "atmosphere-render is not built";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(ATMOSPHERE_TEST_OUTPUT_DIR) / "cli_render" / info->name()).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    scratch_ = dir_ + ".scratch";
-  }
-
-  CommandResult render(const std::string& args) {
-    return atmosphere_test::run_command(shell_quote(kExe) + " render " + args, scratch_);
-  }
-  std::string out(const std::string& name) const { return dir_ + "/" + name; }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
+  CliRender() : CliTest(kExe, "cli_render", "atmosphere-render is not built") {}
+  CommandResult render(const std::string& args) { return run_tool("render " + args); }
 
   // Renders `args` to name.pfm and reads it back.
   atmosphere::Image render_pfm(const std::string& args, const std::string& name,
@@ -68,9 +49,6 @@ class CliRender : public ::testing::Test {
     EXPECT_TRUE(image.ok()) << image.message();
     return image.ok() ? *image : atmosphere::Image();
   }
-
-  std::string dir_;
-  std::string scratch_;
 };
 
 std::string read_text(const std::string& path) {

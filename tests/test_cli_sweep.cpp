@@ -23,6 +23,7 @@
 #include "atmosphere/colour.h"
 #include "atmosphere/image_io.h"
 #include "atmosphere/units.h"
+#include "support/cli_test.h"
 #include "support/run_command.h"
 
 namespace {
@@ -58,25 +59,16 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-class CliSweep : public ::testing::Test {
+class CliSweep : public atmosphere_test::CliTest {
  protected:
-  void SetUp() override {
-    if (kExe.empty()) GTEST_SKIP() << "atmosphere-render is not built";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::path(ATMOSPHERE_TEST_OUTPUT_DIR) / "cli_sweep" / info->name()).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    scratch_ = dir_ + ".scratch";
-  }
+  CliSweep() : CliTest(kExe, "cli_sweep", "atmosphere-render is not built") {}
 
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  std::string path(const std::string& name) const { return out(name); }
   std::string write_spec(const std::string& name, const std::string& text) const {
     std::ofstream(path(name)) << text;
     return path(name);
   }
-  CommandResult sweep(const std::string& args) {
-    return atmosphere_test::run_command(shell_quote(kExe) + " sweep " + args, scratch_);
-  }
+  CommandResult sweep(const std::string& args) { return run_tool("sweep " + args); }
   // Runs `spec` into `out` (plus `extra` flags) and expects success.
   CommandResult run_ok(const std::string& spec, const std::string& out,
                        const std::string& extra = "") {
@@ -98,9 +90,6 @@ class CliSweep : public ::testing::Test {
     }
     return out;
   }
-
-  std::string dir_;
-  std::string scratch_;
 };
 
 // The mean of the luminance over the pixels (an equirect has a ray in each).
