@@ -17,40 +17,17 @@
 #include "atmosphere/environment_map.h"
 #include "atmosphere/spherical_harmonics.h"
 #include "atmosphere/units.h"
+#include "scattering_orders_tables.h"  // gauss_legendre
 
 namespace atmosphere {
 namespace {
-
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
-void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
-  nodes.assign(static_cast<size_t>(n), 0.0);
-  weights.assign(static_cast<size_t>(n), 0.0);
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
-    double derivative = 1.0;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      derivative = n * (x * p1 - p0) / (x * x - 1.0);
-      const double step = p1 / derivative;
-      x -= step;
-      if (std::fabs(step) < 1e-16) break;
-    }
-    nodes[static_cast<size_t>(i)] = x;
-    weights[static_cast<size_t>(i)] = 2.0 / ((1.0 - x * x) * derivative * derivative);
-  }
-}
 
 // Products of two basis functions are polynomials of degree <= 4 in (x, y, z):
 // 4 Gauss nodes in z (exact to degree 7) times 9 uniform azimuths (exact for
 // trigonometric degree <= 8) integrate them exactly.
 TEST(SphericalHarmonics, BasisIsOrthonormal) {
   std::vector<double> z, w;
-  gauss_legendre(4, z, w);
+  sos::gauss_legendre(4, -1.0, 1.0, z, w);
   double gram[kShCoefficientCount][kShCoefficientCount] = {};
   const int azimuths = 9;
   for (size_t i = 0; i < z.size(); ++i) {

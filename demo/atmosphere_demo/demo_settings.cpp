@@ -145,17 +145,8 @@ Result<atmosphere::RenderQuality> quality_for(const DemoSettings& settings) {
 }
 
 atmosphere::SkyView sky_view_for(const DemoSettings& s, int width, int height) {
-  atmosphere::SkyView view;
-  view.camera.model = atmosphere::CameraModel::kPerspective;
-  view.camera.width = width;
-  view.camera.height = height;
-  view.camera.fov_rad = atmosphere::radians(s.fov_deg);
-  view.camera.yaw_rad = atmosphere::radians(s.yaw_deg);
-  view.camera.pitch_rad = atmosphere::radians(s.pitch_deg);
-  view.altitude_m = s.altitude_m;
-  view.sun_elevation_rad = atmosphere::radians(s.sun_elevation_deg);
-  view.sun_azimuth_rad = atmosphere::radians(s.sun_azimuth_deg);
-  return view;
+  return atmosphere_render::sky_view_in_degrees(s, atmosphere::CameraModel::kPerspective, width,
+                                                height);
 }
 
 }  // namespace atmosphere_demo

@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "atmosphere/camera.h"
 #include "atmosphere/params.h"
 #include "atmosphere/result.h"
+#include "atmosphere/units.h"
 
 namespace CLI {
 class App;
@@ -81,6 +83,25 @@ atmosphere::Status check_range(const std::string& flag, double value, double lo,
 atmosphere::Status check_positive(const std::string& flag, double value, const std::string& unit);
 atmosphere::Status check_int_range(const std::string& flag, long long value, long long lo,
                                    long long hi);
+
+// The view of the tools' settings `s`, which name their angles in degrees as the
+// flags do (fov_deg, yaw_deg, pitch_deg, sun_elevation_deg, sun_azimuth_deg) and
+// the camera's altitude in m (altitude_m).
+template <class Settings>
+atmosphere::SkyView sky_view_in_degrees(const Settings& s, atmosphere::CameraModel model, int width,
+                                        int height) {
+  atmosphere::SkyView view;
+  view.camera.model = model;
+  view.camera.width = width;
+  view.camera.height = height;
+  view.camera.fov_rad = atmosphere::radians(s.fov_deg);
+  view.camera.yaw_rad = atmosphere::radians(s.yaw_deg);
+  view.camera.pitch_rad = atmosphere::radians(s.pitch_deg);
+  view.altitude_m = s.altitude_m;
+  view.sun_elevation_rad = atmosphere::radians(s.sun_elevation_deg);
+  view.sun_azimuth_rad = atmosphere::radians(s.sun_azimuth_deg);
+  return view;
+}
 
 // A number as "%g" would print it, e.g. 180 or 0.0001.
 std::string format_number(double value);

@@ -140,16 +140,8 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
     out.quality_note = "quality " + (configuration ? atmosphere::to_string(*quality) : *s.quality);
   }
 
-  atmosphere::SkyView& view = out.view;
-  view.camera.model = camera->model;
-  view.camera.width = size.width;
-  view.camera.height = size.height;
-  view.camera.fov_rad = atmosphere::radians(s.fov_deg);
-  view.camera.yaw_rad = atmosphere::radians(s.yaw_deg);
-  view.camera.pitch_rad = atmosphere::radians(s.pitch_deg);
-  view.altitude_m = s.altitude_m;
-  view.sun_elevation_rad = atmosphere::radians(s.sun_elevation_deg);
-  view.sun_azimuth_rad = atmosphere::radians(s.sun_azimuth_deg);
+  out.view = sky_view_in_degrees(s, camera->model, size.width, size.height);
+  const atmosphere::SkyView& view = out.view;
   options.scene = s.scene;
   if (demo && build_scene) {
     // The demo's shading depends on the sun.
