@@ -79,6 +79,22 @@ Image test_image(int width, int height) {
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// `read` has `written`'s size and colour bit for bit, and alpha 1 (a file
+// without an alpha channel).
+void expect_same_rgb_bits(const Image& read, const Image& written) {
+  ASSERT_EQ(read.width, written.width);
+  ASSERT_EQ(read.height, written.height);
+  for (int y = 0; y < read.height; ++y) {
+    for (int x = 0; x < read.width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(same_bits(read.at(x, y)[c], written.at(x, y)[c]))
+            << "pixel " << x << "," << y << " channel " << c;
+      }
+      EXPECT_EQ(read.at(x, y).a, 1.0f);
+    }
+  }
+}
+
 TEST(ImageIo, PfmRoundTripIsBitExact) {
   const std::string dir = test_dir();
   const Image image = test_image(7, 5);
@@ -100,17 +116,7 @@ TEST(ImageIo, PfmRoundTripIsBitExact) {
 
   const Result<Image> read = read_pfm(path);
   ASSERT_TRUE(read.ok()) << read.message();
-  ASSERT_EQ(read->width, 7);
-  ASSERT_EQ(read->height, 5);
-  for (int y = 0; y < 5; ++y) {
-    for (int x = 0; x < 7; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        EXPECT_TRUE(same_bits(read->at(x, y)[c], image.at(x, y)[c]))
-            << "pixel " << x << "," << y << " channel " << c;
-      }
-      EXPECT_EQ(read->at(x, y).a, 1.0f);
-    }
-  }
+  expect_same_rgb_bits(*read, image);
 }
 
 TEST(ImageIo, PfmWritesPixelsWithoutARayAsBlack) {
@@ -358,17 +364,7 @@ TEST(ImageIo, ExrRoundTripIsBitExact) {
   ASSERT_TRUE(written.ok()) << written.message();
   const Result<Image> read = read_exr(path);
   ASSERT_TRUE(read.ok()) << read.message();
-  ASSERT_EQ(read->width, 7);
-  ASSERT_EQ(read->height, 5);
-  for (int y = 0; y < 5; ++y) {
-    for (int x = 0; x < 7; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        EXPECT_TRUE(same_bits(read->at(x, y)[c], image.at(x, y)[c]))
-            << "pixel " << x << "," << y << " channel " << c;
-      }
-      EXPECT_EQ(read->at(x, y).a, 1.0f);
-    }
-  }
+  expect_same_rgb_bits(*read, image);
 }
 
 TEST(ImageIo, ExrStoresAlphaWhenAPixelHasNoRay) {

@@ -68,16 +68,21 @@ Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path) {
 }
 
 Status check_image(const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0) {
-    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(image.width) +
-                 "x" + std::to_string(image.height) + ")"};
+  return check_image_size(path, image.width, image.height, image.pixels.size(), 1);
+}
+
+Status check_image_size(const std::string& path, int width, int height, size_t values,
+                        int values_per_pixel) {
+  if (width <= 0 || height <= 0) {
+    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(width) + "x" +
+                 std::to_string(height) + ")"};
   }
-  const size_t need = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
-  if (image.pixels.size() != need) {
-    return Error{"cannot write '" + path + "': the image holds " +
-                 std::to_string(image.pixels.size()) + " values where " +
-                 std::to_string(image.width) + "x" + std::to_string(image.height) + " needs " +
-                 std::to_string(need)};
+  const size_t need = static_cast<size_t>(width) * static_cast<size_t>(height) *
+                      static_cast<size_t>(values_per_pixel);
+  if (values != need) {
+    return Error{"cannot write '" + path + "': the image holds " + std::to_string(values) +
+                 " values where " + std::to_string(width) + "x" + std::to_string(height) +
+                 " needs " + std::to_string(need)};
   }
   return Status::ok_status();
 }
@@ -134,23 +139,6 @@ std::string extension_list() {
     list += ext;
   }
   return list;
-}
-
-// The 8-bit image's size check (check_image is for float images).
-Status check_srgb8_size(const std::string& path, const Srgb8Image& image) {
-  const size_t need = static_cast<size_t>(image.width) * static_cast<size_t>(image.height) *
-                      static_cast<size_t>(image.channels);
-  if (image.width <= 0 || image.height <= 0) {
-    return Error{"cannot write '" + path + "': the image is empty (" + std::to_string(image.width) +
-                 "x" + std::to_string(image.height) + ")"};
-  }
-  if (image.pixels.size() != need) {
-    return Error{"cannot write '" + path + "': the image holds " +
-                 std::to_string(image.pixels.size()) + " values where " +
-                 std::to_string(image.width) + "x" + std::to_string(image.height) + " needs " +
-                 std::to_string(need)};
-  }
-  return Status::ok_status();
 }
 
 void append_float_le(std::vector<std::uint8_t>& out, float value) {
@@ -273,7 +261,8 @@ Status write_png(const std::string& path, const Srgb8Image& image) {
     return Error{"cannot write '" + path + "': a PNG has 1 to 4 channels, not " +
                  std::to_string(image.channels)};
   }
-  const Status ok = check_srgb8_size(path, image);
+  const Status ok = image_io_detail::check_image_size(path, image.width, image.height,
+                                                      image.pixels.size(), image.channels);
   if (!ok) return ok;
   std::vector<std::uint8_t> bytes;
   if (stbi_write_png_to_func(append_to_bytes, &bytes, image.width, image.height, image.channels,

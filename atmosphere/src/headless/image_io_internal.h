@@ -21,6 +21,10 @@ Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path);
 // An error naming `path` unless the image is non-empty and holds width * height
 // pixels.
 Status check_image(const std::string& path, const Image& image);
+// The same for `values` stored values of `values_per_pixel` each (an 8-bit
+// image's channels).
+Status check_image_size(const std::string& path, int width, int height, size_t values,
+                        int values_per_pixel);
 
 // Whether any pixel has alpha < 1 (or NaN): such an image needs an alpha channel.
 bool has_transparency(const Image& image);
