@@ -29,6 +29,7 @@ find_path(EXAMPLE_ENGINE_GLCOREARB_DIR GL/glcorearb.h REQUIRED)
 add_executable(atmosphere-example-engine
   main.cpp
   options.cpp
+  controls.cpp
   gl_functions.cpp
   gl_objects.cpp
   engine_camera.cpp

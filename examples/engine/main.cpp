@@ -14,6 +14,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "atmosphere/params.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/scene_view.h"
+#include "controls.h"
 #include "engine_camera.h"
 #include "frame.h"
 #include "frame_probes.h"
@@ -37,6 +39,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
+
+// Seconds on a monotonic clock (GLFW's timer needs GLFW, which --headless
+// never initialises).
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 int fail(const std::string& message, int code) {
   std::fprintf(stderr, "atmosphere-example-engine: %s\n", message.c_str());
@@ -117,14 +125,12 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
   if (!frame) return fail(frame.message(), kExitFailure);
 
   // The engine's camera: 150 m above sea level, looking level along -z, 90
-  // degrees wide.
-  EngineCamera camera;
-  camera.aspect = static_cast<double>(width) / height;
-  camera.fov_y_rad = 2.0 * std::atan(std::tan(45.0 * kDegree) / camera.aspect);
-
-  const double sun_elevation = options.sun_elevation_deg * kDegree;
-  const glm::dvec3 sun_direction =
-      direction_from_angles(camera.yaw_rad + options.sun_azimuth_deg * kDegree, sun_elevation);
+  // degrees wide; and the sun.
+  ViewState state;
+  state.camera.aspect = static_cast<double>(width) / height;
+  state.camera.fov_y_rad = 2.0 * std::atan(std::tan(45.0 * kDegree) / state.camera.aspect);
+  state.sun_elevation_deg = options.sun_elevation_deg;
+  state.sun_azimuth_deg = options.sun_azimuth_deg;
 
   FrameInputs inputs;
   // The engine's exposure for its tone mapper. The module's output is linear
@@ -135,7 +141,6 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
   // Lagarde and de Rousiers, "Moving Frostbite to PBR", 2014). A daylight sky
   // is 2e3-1e4 cd m^-2; EV100 14 maps 2e4 to 1.
   inputs.exposure = 1.0 / (1.2 * std::exp2(options.ev100));
-  inputs.sun = sun_light(params, camera.position.y, sun_elevation);
 
   atmosphere::DrawOptions sky_options;  // linear output, sun disk, ground, multiple scattering
   atmosphere::CompositeOptions composite_options;
@@ -146,15 +151,33 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
               reversed_z ? "reversed-Z" : "standard");
   FrameCapture capture;
   const bool wants_capture = !options.screenshot.empty() || !options.probes.empty();
+  double last_time = seconds_now();
+  double last_printed = -1.0;
+  bool sun_moved = true;
   for (int n = 1; options.frames == 0 || n <= options.frames; ++n) {
+    bool moved = false;
     if (window != nullptr) {
       glfwPollEvents();
       if (glfwWindowShouldClose(window)) break;
+      const double now = seconds_now();
+      const double elevation = state.sun_elevation_deg;
+      moved = apply_keys(window, now - last_time, &terrain_height_m, params.bottom_radius_m, state);
+      sun_moved = sun_moved || elevation != state.sun_elevation_deg;
+      last_time = now;
     }
+    const double sun_elevation = state.sun_elevation_deg * kDegree;
+    if (sun_moved) {
+      // The engine's own sunlight follows the sun (a CPU computation of a
+      // fraction of a millisecond); the module notices the new direction in
+      // the SceneView and rebuilds its sky-view table on its own.
+      inputs.sun = sun_light(params, state.camera.position.y, sun_elevation);
+      sun_moved = false;
+    }
+
     // The SceneView of this frame: what the engine draws with, described.
     atmosphere::SceneView& view = inputs.view;
-    view.view = view_matrix(camera);
-    view.projection = projection_matrix(camera, reversed_z);
+    view.view = view_matrix(state.camera);
+    view.projection = projection_matrix(state.camera, reversed_z);
     view.depth = reversed_z ? atmosphere::DepthConvention::kReversedZ
                             : atmosphere::DepthConvention::kStandard;
     view.up = atmosphere::UpAxis::kPositiveY;
@@ -164,7 +187,7 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
     // out of the haze). Without it the atmosphere moves with the camera, at
     // camera_altitude_m.
     view.planet_centre = glm::dvec3(0.0, -params.bottom_radius_m, 0.0);
-    view.sun_direction = sun_direction;
+    view.sun_direction = direction_from_angles(state.sun_azimuth_deg * kDegree, sun_elevation);
 
     const bool last = options.frames != 0 && n == options.frames;
     atmosphere::Result<FrameReport> report =
@@ -173,10 +196,12 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
     if (!report) return fail("frame " + std::to_string(n) + ": " + report.message(), kExitFailure);
     // What the module did: the first frame builds its programs and tables,
     // later ones reuse them unless the atmosphere, the sun or the camera
-    // changed.
-    if (n <= 2 || last) {
+    // changed (printed at most once a second while the keys move things).
+    const double now = seconds_now();
+    if (n <= 2 || last || (moved && now - last_printed >= 1.0)) {
       std::printf("frame %d sky: %s\nframe %d composite: %s\n", n, report->sky.summary().c_str(), n,
                   report->composite.summary().c_str());
+      last_printed = now;
     }
     if (window != nullptr) glfwSwapBuffers(window);
   }

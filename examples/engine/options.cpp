@@ -80,6 +80,9 @@ aerial perspective over them.
   --no-aerial-perspective composite GL fog only (no atmosphere over geometry)
   --help                  this text
 
+Keys (window): left/right turn, up/down look, W/S walk, page up/down climb,
+[ and ] lower and raise the sun, Esc quits.
+
 Exit codes: 0 done, 1 a run-time failure, 2 a bad flag or value.
 )";
 }
