@@ -108,7 +108,9 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
 
   // The module: created once per context, with the same getProcAddress (it
   // loads its own entry points; the two tables never meet). It compiles
-  // nothing yet: its programs and tables are built on the first draw.
+  // nothing yet: its programs and tables are built on the first draw. Every
+  // call, its destructor included, is made on a thread where this context is
+  // current, like the engine's own GL calls.
   atmosphere::Result<atmosphere::SkyRenderer> renderer = atmosphere::SkyRenderer::create(loader);
   if (!renderer) return fail(renderer.message(), kExitFailure);
   // The atmosphere, validated and stored; set it again whenever it changes
@@ -166,10 +168,10 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
       last_time = now;
     }
     const double sun_elevation = state.sun_elevation_deg * kDegree;
-    if (sun_moved) {
-      // The engine's own sunlight follows the sun (a CPU computation of a
-      // fraction of a millisecond); the module notices the new direction in
-      // the SceneView and rebuilds its sky-view table on its own.
+    if (sun_moved || moved) {
+      // The engine's own sunlight follows the sun and the camera's altitude
+      // (a CPU computation of 0.3 ms); the module notices the new direction
+      // in the SceneView and rebuilds its sky-view table on its own.
       inputs.sun = sun_light(params, state.camera.position.y, sun_elevation);
       sun_moved = false;
     }
