@@ -17,9 +17,11 @@ constexpr GLuint kPositionAttribute = 0;
 constexpr GLuint kNormalAttribute = 1;
 constexpr GLuint kAlbedoAttribute = 2;
 
-// The engine's geometry shading: Lambertian surfaces lit by the sun and a
-// uniform skylight, radiance = albedo / pi * (E_sun max(0, n . l) + E_sky), in
-// cd m^-2 because the illuminances are in lx (sun_light.h).
+// The engine's geometry shading: Lambertian surfaces lit by the sun and the
+// sky, radiance = albedo / pi * (E_sun max(0, n . l) + E_sky (1 + n . up) / 2),
+// in cd m^-2 because the illuminances are in lx (sun_light.h, sky_light.h).
+// The sky term is the horizontal surface's irradiance, scaled by the fraction
+// of the sky dome a tilted surface sees (a wall half, a floor all of it).
 constexpr const char* kGeometryVertexShader = R"(#version 330 core
 uniform mat4 u_world_to_clip;
 in vec3 a_position;  // world, m
@@ -36,13 +38,14 @@ void main() {
 constexpr const char* kGeometryFragmentShader = R"(#version 330 core
 uniform vec3 u_sun_direction;   // world, unit
 uniform vec3 u_sun_illuminance; // lx per linear sRGB channel
-uniform vec3 u_sky_illuminance; // lx
+uniform vec3 u_sky_illuminance; // lx, on a horizontal surface
 in vec3 v_normal;
 in vec3 v_albedo;
 out vec4 colour;
 void main() {
-  float cos_theta = max(dot(normalize(v_normal), u_sun_direction), 0.0);
-  vec3 irradiance = u_sun_illuminance * cos_theta + u_sky_illuminance;
+  vec3 n = normalize(v_normal);
+  float cos_theta = max(dot(n, u_sun_direction), 0.0);
+  vec3 irradiance = u_sun_illuminance * cos_theta + u_sky_illuminance * (0.5 + 0.5 * n.y);
   colour = vec4(v_albedo / 3.14159265 * irradiance, 1.0);  // cd m^-2; alpha 1: geometry
 }
 )";
@@ -172,7 +175,7 @@ void Frame::draw_geometry(const FrameInputs& inputs) const {
                       GL_FALSE, glm::value_ptr(world_to_clip));
   const glm::vec3 sun(inputs.view.sun_direction);
   const glm::vec3 e_sun(inputs.sun.illuminance_lux);
-  const glm::vec3 e_sky(inputs.sun.ambient_lux);
+  const glm::vec3 e_sky(inputs.sky_lux_up);
   gl.Uniform3f(gl.GetUniformLocation(geometry_program_.get(), "u_sun_direction"), sun.x, sun.y,
                sun.z);
   gl.Uniform3f(gl.GetUniformLocation(geometry_program_.get(), "u_sun_illuminance"), e_sun.x,

@@ -43,6 +43,7 @@ namespace example_engine {
 struct FrameInputs {
   atmosphere::SceneView view;  // the camera, its depth convention, the sun, the planet
   SunLight sun;                // for the geometry's lighting
+  glm::dvec3 sky_lux_up{0.0};  // the sky's irradiance on a horizontal surface, lx (sky_light.h)
   double exposure = 1.0;       // cd^-1 m^2: scene luminance -> tone mapper input
 };
 

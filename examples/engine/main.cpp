@@ -32,6 +32,7 @@
 #include "gl_functions.h"
 #include "options.h"
 #include "scene.h"
+#include "sky_light.h"
 #include "sun_light.h"
 
 namespace example_engine {
@@ -169,10 +170,15 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
     }
     const double sun_elevation = state.sun_elevation_deg * kDegree;
     if (sun_moved || moved) {
-      // The engine's own sunlight follows the sun and the camera's altitude
-      // (a CPU computation of 0.3 ms); the module notices the new direction
-      // in the SceneView and rebuilds its sky-view table on its own.
+      // The engine's own sun and sky light follow the sun and the camera's
+      // altitude (0.3 ms on the CPU for the sun, a small environment map
+      // drawn by the module for the sky); the module itself notices the new
+      // sun direction in the SceneView and rebuilds its sky-view table.
       inputs.sun = sun_light(params, state.camera.position.y, sun_elevation);
+      atmosphere::Result<glm::dvec3> sky =
+          sky_irradiance_up(gl, renderer.value(), state.camera.position.y, sun_elevation);
+      if (!sky) return fail(sky.message(), kExitFailure);
+      inputs.sky_lux_up = *sky;
       sun_moved = false;
     }
 

@@ -8,14 +8,6 @@
 
 namespace example_engine {
 
-namespace {
-
-// Skylight on a horizontal surface is, on a clear day with the sun well up,
-// about a fifth of the sun's illuminance; a stand-in, not a measurement.
-constexpr double kAmbientFraction = 0.2;
-
-}  // namespace
-
 SunLight sun_light(const atmosphere::AtmosphereParams& params, double altitude_m,
                    double elevation_rad) {
   // 48 wavelengths, 10 nm apart over the visible range: far more than the
@@ -43,7 +35,6 @@ SunLight sun_light(const atmosphere::AtmosphereParams& params, double altitude_m
   const glm::dvec3 xyz =
       atmosphere::spectrum_to_xyz(atmosphere::spectrum_to_xyz_weights(wavelengths_nm), irradiance);
   light.illuminance_lux = atmosphere::xyz_to_linear_srgb(xyz);
-  light.ambient_lux = kAmbientFraction * light.illuminance_lux;
   return light;
 }
 

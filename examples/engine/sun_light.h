@@ -15,10 +15,6 @@ namespace example_engine {
 
 struct SunLight {
   glm::dvec3 illuminance_lux{0.0};  // on a surface facing the sun, linear sRGB, lx
-  // A stand-in for skylight: a uniform illuminance from the sky, here a fixed
-  // fraction of the sun's, lx. (An engine that wants the real sky irradiance
-  // computes it from the atmosphere, e.g. from an environment map of the sky.)
-  glm::dvec3 ambient_lux{0.0};
 };
 
 // The sun at `elevation_rad` above the horizon, seen from `altitude_m` above

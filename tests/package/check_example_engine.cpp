@@ -42,10 +42,10 @@ constexpr int kMaxSkySecondDifference = 2;
 // test's settings (320x180, sun 20 degrees, EV100 14); a sky missing or black
 // is far below.
 constexpr int kMinSkyLevel = 64;
-// Regression guard: the farthest tower differs from the sky above it by 46
+// Regression guard: the farthest tower differs from the sky above it by 38
 // levels in its most different channel at the test's settings.
 constexpr int kMinTowerContrast = 8;
-// Regression guard: the nearest tower (1 km) moves 2.1% of the way toward the
+// Regression guard: the nearest tower (1 km) moves 2.4% of the way toward the
 // sky behind it; a composite that does nothing moves it 0.
 constexpr double kMinNearestFade = 0.005;
 
