@@ -179,6 +179,14 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
           sky_irradiance_up(gl, renderer.value(), state.camera.position.y, sun_elevation);
       if (!sky) return fail(sky.message(), kExitFailure);
       inputs.sky_lux_up = *sky;
+      if (n == 1) {
+        const auto luminance = [](const glm::dvec3& c) {
+          return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;  // Y of linear sRGB
+        };
+        std::printf("sun %.1f deg: sun %.0f lx (facing it), sky %.0f lx (horizontal)\n",
+                    state.sun_elevation_deg, luminance(inputs.sun.illuminance_lux),
+                    luminance(inputs.sky_lux_up));
+      }
       sun_moved = false;
     }
 
