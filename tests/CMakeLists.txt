@@ -69,7 +69,17 @@ if(TARGET test_image_io)
   target_link_libraries(test_image_io PRIVATE OpenEXR::OpenEXR)
 endif()
 
+# test_version compares version() and the header's macros with project(VERSION).
+if(TARGET test_version)
+  target_compile_definitions(test_version PRIVATE
+    ATMOSPHERE_PROJECT_VERSION="${PROJECT_VERSION}"
+    ATMOSPHERE_PROJECT_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+    ATMOSPHERE_PROJECT_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+    ATMOSPHERE_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+endif()
+
 add_subdirectory(benchmarks)
+add_subdirectory(package)
 
 # Formatting is part of the tests where clang-format is installed.
 find_program(CLANG_FORMAT_EXECUTABLE clang-format)

@@ -1,0 +1,48 @@
+# cmake -DHEADER_DIR=DIR -P check_public_includes.cmake
+# Fails when a public header (DIR/*.h) includes anything but the C++ standard
+# library, GLM and atmosphere's own public headers: in particular no GL, GLFW,
+# OSMesa, EGL or loader (glad, GLEW, epoxy) header, which would force the
+# caller's GL setup, and no third-party header the package does not require
+# (nlohmann_json, OpenEXR, stb).
+if(NOT IS_DIRECTORY "${HEADER_DIR}")
+  message(FATAL_ERROR "check_public_includes.cmake: HEADER_DIR='${HEADER_DIR}' is not a directory")
+endif()
+file(GLOB headers "${HEADER_DIR}/*.h")
+if(NOT headers)
+  message(FATAL_ERROR "check_public_includes.cmake: no headers in ${HEADER_DIR}")
+endif()
+set(errors "")
+foreach(header IN LISTS headers)
+  file(STRINGS "${header}" lines REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
+      # (each MATCHES below overwrites CMAKE_MATCH_n)
+      set(delimiter "${CMAKE_MATCH_1}")
+      set(name "${CMAKE_MATCH_2}")
+      set(spelled "\"${name}\"")
+      if(delimiter STREQUAL "<")
+        set(spelled "<${name}>")
+      endif()
+      if(delimiter STREQUAL "\"" AND name MATCHES "^atmosphere/[a-z0-9_]+\\.h$")
+        continue()  # atmosphere's own public headers
+      elseif(delimiter STREQUAL "<" AND name MATCHES "^glm/")
+        continue()  # GLM: the public math types
+      elseif(delimiter STREQUAL "<" AND name MATCHES "^[a-z_]+$")
+        continue()  # the C++ standard library (<vector>, <cstdint>, ...)
+      endif()
+      string(TOLOWER "${name}" lower)
+      if(lower MATCHES "(^|/)(gl|gles[0-9]*|glfw|glad|glew|epoxy|khr|egl|osmesa)([/._]|$)|osmesa|glext|glcorearb")
+        set(why "a GL, window system or loader header: the caller owns GL")
+      else()
+        set(why "not the standard library, GLM or atmosphere/*.h")
+      endif()
+      get_filename_component(file "${header}" NAME)
+      string(APPEND errors "  ${file}: #include ${spelled}: ${why}\n")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH headers count)
+if(errors)
+  message(FATAL_ERROR "public headers with forbidden includes (${HEADER_DIR}):\n${errors}")
+endif()
+message(STATUS "${count} public headers include only the standard library, GLM and atmosphere/*.h")
