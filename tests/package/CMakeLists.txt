@@ -45,3 +45,24 @@ if(ATMOSPHERE_INSTALL)
   # The consumers' configure and build steps: about half a minute on two cores.
   set_tests_properties(package_install PROPERTIES LABELS "package" TIMEOUT 600)
 endif()
+
+# examples/engine built against the installed package, run headless, and its
+# screenshot checked (example_engine_test.sh, check_example_engine.cpp). The
+# example needs GLFW 3.3 as any windowed engine does; the library does not.
+if(ATMOSPHERE_INSTALL)
+  find_package(glfw3 3.3 QUIET)
+  if(glfw3_FOUND)
+    add_executable(check_example_engine check_example_engine.cpp)
+    target_link_libraries(check_example_engine PRIVATE atmosphere::headless
+                                                       nlohmann_json::nlohmann_json)
+    atmosphere_warnings(check_example_engine)
+    add_test(NAME package_example_engine
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/example_engine_test.sh ${CMAKE_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE:check_example_engine>)
+    # The example's build (ten files): about 40 s on two cores.
+    set_tests_properties(package_example_engine PROPERTIES LABELS "package" TIMEOUT 600)
+  else()
+    message(STATUS "package_example_engine is not run: examples/engine needs GLFW 3.3 "
+                   "(libglfw3-dev)")
+  endif()
+endif()
