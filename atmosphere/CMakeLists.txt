@@ -47,6 +47,9 @@ target_include_directories(atmosphere PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 # reference's worker threads). nlohmann_json is header-only and used by the .cpp
 # files only: BUILD_INTERFACE keeps it out of the exported link interface, so a
 # consumer of the static library needs nothing for it.
+# The public headers are C++17 (std::optional, std::variant, std::string_view):
+# consumers get the requirement with the target.
+target_compile_features(atmosphere PUBLIC cxx_std_17)
 target_link_libraries(atmosphere PUBLIC glm::glm Threads::Threads
                                  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # SOVERSION: the ABI may change with every minor version while the major is 0

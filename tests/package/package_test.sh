@@ -76,6 +76,8 @@ unexpected=$(cd "$prefix" && find . -type f ! -path './include/atmosphere/*.h' \
   ! -path "./${libdir#"$prefix"/}/*" | sort)
 [[ -z $unexpected ]] || die "unexpected installed files (shaders and data are embedded): $unexpected"
 cmake -DHEADER_DIR="$prefix/include/atmosphere" -P "$here/check_public_includes.cmake"
+grep -q 'INTERFACE_COMPILE_FEATURES "cxx_std_17"' "$libdir/cmake/atmosphere/atmosphere-targets.cmake" ||
+  die "atmosphere::atmosphere does not carry its C++17 requirement (cxx_std_17)"
 if [[ -f $libdir/libatmosphere.so ]]; then
   soversion=$(echo "$version" | awk -F. '$1 == 0 { print $1 "." $2; next } { print $1 }')
   for library in atmosphere atmosphere_headless; do

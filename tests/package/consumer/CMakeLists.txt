@@ -20,7 +20,7 @@ endif()
 message(STATUS "atmosphere ${atmosphere_VERSION} from ${atmosphere_DIR}")
 
 add_executable(atmosphere_consumer main.cpp)
-set_target_properties(atmosphere_consumer PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# No CXX_STANDARD of its own: atmosphere::atmosphere requires C++17 (cxx_std_17).
 target_compile_options(atmosphere_consumer PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(atmosphere_consumer PRIVATE atmosphere::atmosphere)
 if(CONSUMER_HEADLESS)
