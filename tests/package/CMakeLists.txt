@@ -43,5 +43,8 @@ if(ATMOSPHERE_INSTALL)
   add_test(NAME package_install
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # The consumers' configure and build steps: about half a minute on two cores.
-  set_tests_properties(package_install PROPERTIES LABELS "package" TIMEOUT 600)
+  # RESOURCE_LOCK: `cmake --install` writes the build tree's install_manifest.txt;
+  # other tests that install this build (the example engine's) take the same lock.
+  set_tests_properties(package_install PROPERTIES LABELS "package" TIMEOUT 600
+                       RESOURCE_LOCK atmosphere_install)
 endif()
