@@ -42,7 +42,13 @@ Result<Image> render_view(SkyRenderer& renderer, const SkyView& view, const Draw
 Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& view,
                                        double distance_m, const glm::dvec3& colour,
                                        const CompositeOptions& options) {
-  HeadlessContext& context = shared_context();
+  return composite_distance_scene(shared_context(), renderer, view, distance_m, colour, options);
+}
+
+Result<Image> composite_distance_scene(HeadlessContext& context, SkyRenderer& renderer,
+                                       const SkyView& view, double distance_m,
+                                       const glm::dvec3& colour, const CompositeOptions& options) {
+  if (Status s = context.make_current(); !s) return Error{s.message()};
   Result<gl::GlApi> api = gl::GlApi::load(context.loader());
   if (!api) return Error{api.message()};
   const gl::GlApi& gl = *api;

@@ -28,6 +28,11 @@ Result<Image> render_view(SkyRenderer& renderer, const SkyView& view,
 Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& view,
                                        double distance_m, const glm::dvec3& colour,
                                        const CompositeOptions& options = {});
+// The same in `context` (made current), with a renderer of that context.
+Result<Image> composite_distance_scene(HeadlessContext& context, SkyRenderer& renderer,
+                                       const SkyView& view, double distance_m,
+                                       const glm::dvec3& colour,
+                                       const CompositeOptions& options = {});
 
 // The options of a draw and a composite with single scattering only: what the
 // reference integrator computes (reference.h), for the tests that measure the

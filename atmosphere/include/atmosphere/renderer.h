@@ -47,10 +47,11 @@
 //    B and B + 1; the pixel unpack parameters (GL_UNPACK_ALIGNMENT,
 //    _ROW_LENGTH, _IMAGE_HEIGHT, _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES,
 //    _SWAP_BYTES, _LSB_FIRST) and the GL_PIXEL_UNPACK_BUFFER binding; the
-//    pixel pack parameters (GL_PACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS,
-//    _SKIP_PIXELS) and the GL_PIXEL_PACK_BUFFER binding (the colour fit reads
+//    pixel pack parameters (GL_PACK_ALIGNMENT, _ROW_LENGTH, _IMAGE_HEIGHT,
+//    _SKIP_ROWS, _SKIP_PIXELS, _SKIP_IMAGES, _SWAP_BYTES, _LSB_FIRST) and the
+//    GL_PIXEL_PACK_BUFFER binding (the colour fit reads
 //    its training spectra back, which waits for the GPU); the enables, colour
-//    mask and polygon mode of the sky pass (below) and glDepthFunc /
+//    mask, polygon mode and provoking vertex of the sky pass (below) and glDepthFunc /
 //    glDepthMask; with compute shaders, image unit 0's binding.
 //  - Uniform upload (every draw() and composite(); prepare() after a change):
 //    the generic GL_UNIFORM_BUFFER binding and the indexed GL_UNIFORM_BUFFER
@@ -61,11 +62,12 @@
 //    GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D and sampler bindings (T + 1: the
 //    sky-view table; T + 4: the multiple-scattering table); uniform bindings B, B + 1; the enables
 //    GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_FRAMEBUFFER_SRGB,
-//    GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_COLOR_LOGIC_OP, GL_MULTISAMPLE (all
-//    disabled while the sky is drawn, so the values written are exactly those the output mode
-//    defines, except GL_DEPTH_TEST for a SceneView), the colour write mask, the polygon mode, and
-//    glDepthFunc / glDepthMask. With a SceneView the sky is drawn at the far
-//    plane with the depth test on (GL_LEQUAL, or GL_GEQUAL for reversed Z) and
+//    GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_COLOR_LOGIC_OP, GL_MULTISAMPLE,
+//    GL_POLYGON_OFFSET_FILL, GL_CLIP_DISTANCE0..7 (all disabled while the sky is drawn, so the
+//    values written are exactly those the output mode defines, whatever the caller's state,
+//    except GL_DEPTH_TEST for a SceneView), the colour write mask, the polygon mode, the
+//    provoking vertex (set to the last) and glDepthFunc / glDepthMask. With a SceneView the sky is
+//    drawn at the far plane with the depth test on (GL_LEQUAL, or GL_GEQUAL for reversed Z) and
 //    depth writes off: where the framebuffer's depth buffer holds geometry, the
 //    sky is not drawn (and costs nothing); a framebuffer without a depth buffer
 //    gets the sky everywhere. The far plane's depth comes from the caller's

@@ -575,7 +575,8 @@ Result<SkyRenderer> SkyRenderer::create(const GlProcLoader& loader,
                  std::to_string(count - used) + " (the renderer uses that " + what + " and the " +
                  std::to_string(used - 1) + " after it)"};
   };
-  if (Status s = check_range("texture_unit", options.texture_unit, 4,
+  // Units T..T + 4 (renderer.h: RendererOptions::texture_unit).
+  if (Status s = check_range("texture_unit", options.texture_unit, 5,
                              GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, "unit");
       !s) {
     return Error{s.message()};

@@ -5,10 +5,12 @@
 
 #include <array>
 #include <cstdio>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "gl/core/gl_api.h"
+#include "gl/core/gl_state.h"
 
 namespace atmosphere {
 
@@ -214,20 +216,15 @@ Result<Image> OffscreenTarget::read() const {
   const gl::GlApi& gl = impl_->gl;
   const int w = impl_->width;
   const int h = impl_->height;
-  GLint old_read = 0;
-  GLint old_pack_buffer = 0;
-  std::array<GLenum, 4> pack_names = {GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,
-                                      GL_PACK_SKIP_PIXELS};
-  std::array<GLint, 4> pack{};
-  gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &old_read);
-  gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &old_pack_buffer);
-  for (size_t i = 0; i < pack.size(); ++i) gl.GetIntegerv(pack_names[i], &pack[i]);
+  // The caller's pack state (every parameter: GL_PACK_SWAP_BYTES would swap
+  // the floats' bytes) is set aside for a tight readback into client memory.
+  gl::GlStateDeclaration declared;
+  declared.framebuffers = true;
+  declared.pack = true;
+  std::optional<gl::GlStateScope> scope(std::in_place, gl, declared);
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->framebuffer);
-  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  gl::set_default_pack_state(gl);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
-  gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
-  gl.PixelStorei(GL_PACK_SKIP_PIXELS, 0);
   Image image(w, h);
   const size_t count = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
   std::vector<float> floats;
@@ -240,9 +237,7 @@ Result<Image> OffscreenTarget::read() const {
     floats.resize(count);
     for (size_t i = 0; i < count; ++i) floats[i] = static_cast<float>(bytes[i]) / 255.0f;
   }
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(old_read));
-  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, static_cast<GLuint>(old_pack_buffer));
-  for (size_t i = 0; i < pack.size(); ++i) gl.PixelStorei(pack_names[i], pack[i]);
+  scope.reset();
   if (Status s = gl::check_gl_errors(gl, "reading the offscreen target back"); !s) {
     return Error{s.message()};
   }

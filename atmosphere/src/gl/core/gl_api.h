@@ -34,6 +34,7 @@ typedef void(APIENTRYP GlDrawArraysProc)(GLenum mode, GLint first, GLsizei count
   X(PFNGLSCISSORPROC, Scissor)                                 \
   X(PFNGLCOLORMASKPROC, ColorMask)                             \
   X(PFNGLPOLYGONMODEPROC, PolygonMode)                         \
+  X(PFNGLPROVOKINGVERTEXPROC, ProvokingVertex)                 \
   X(PFNGLCLEARCOLORPROC, ClearColor)                           \
   X(PFNGLCLEARPROC, Clear)                                     \
   X(PFNGLFINISHPROC, Finish)                                   \

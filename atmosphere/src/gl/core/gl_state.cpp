@@ -65,6 +65,7 @@ GlStateScope::GlStateScope(const GlApi& gl, GlStateDeclaration declaration)
     // Core profiles keep one polygon mode for both faces; the query returns two
     // values on some implementations, hence the array.
     gl.GetIntegerv(GL_POLYGON_MODE, polygon_mode_.data());
+    gl.GetIntegerv(GL_PROVOKING_VERTEX, &provoking_vertex_);
     for (size_t i = 0; i < kRasterCapabilities.size(); ++i) {
       enables_[i] = gl.IsEnabled(kRasterCapabilities[i]);
     }
@@ -139,6 +140,7 @@ GlStateScope::~GlStateScope() {
   if (d.raster) {
     gl.ColorMask(colour_mask_[0], colour_mask_[1], colour_mask_[2], colour_mask_[3]);
     gl.PolygonMode(GL_FRONT_AND_BACK, static_cast<GLenum>(polygon_mode_[0]));
+    gl.ProvokingVertex(static_cast<GLenum>(provoking_vertex_));
     for (size_t i = 0; i < kRasterCapabilities.size(); ++i) {
       if (enables_[i]) {
         gl.Enable(kRasterCapabilities[i]);
@@ -176,12 +178,17 @@ void set_default_pack_state(const GlApi& gl) {
   gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
   gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
   gl.PixelStorei(GL_PACK_SKIP_PIXELS, 0);
+  gl.PixelStorei(GL_PACK_IMAGE_HEIGHT, 0);
+  gl.PixelStorei(GL_PACK_SKIP_IMAGES, 0);
+  gl.PixelStorei(GL_PACK_SWAP_BYTES, GL_FALSE);
+  gl.PixelStorei(GL_PACK_LSB_FIRST, GL_FALSE);
 }
 
 void set_plain_raster_state(const GlApi& gl) {
   for (GLenum capability : kRasterCapabilities) gl.Disable(capability);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.ProvokingVertex(GL_LAST_VERTEX_CONVENTION);
 }
 
 }  // namespace atmosphere::gl

@@ -11,20 +11,28 @@
 namespace atmosphere::gl {
 
 // The capabilities a drawing pass sets (disables, but for the pass's own depth
-// test and blending) and restores.
-inline constexpr std::array<GLenum, 10> kRasterCapabilities = {
-    GL_BLEND,          GL_DEPTH_TEST,       GL_CULL_FACE,          GL_SCISSOR_TEST,
-    GL_STENCIL_TEST,   GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD, GL_SAMPLE_ALPHA_TO_COVERAGE,
-    GL_COLOR_LOGIC_OP, GL_MULTISAMPLE};
+// test and blending) and restores: all that change which fragments are
+// written or the values written. GL_POLYGON_OFFSET_FILL would move the sky
+// off the far plane; a clip distance enabled that the vertex shader does not
+// write clips by an undefined value.
+inline constexpr std::array<GLenum, 19> kRasterCapabilities = {
+    GL_BLEND,          GL_DEPTH_TEST,       GL_CULL_FACE,           GL_SCISSOR_TEST,
+    GL_STENCIL_TEST,   GL_FRAMEBUFFER_SRGB, GL_RASTERIZER_DISCARD,  GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_COLOR_LOGIC_OP, GL_MULTISAMPLE,      GL_POLYGON_OFFSET_FILL, GL_CLIP_DISTANCE0,
+    GL_CLIP_DISTANCE1, GL_CLIP_DISTANCE2,   GL_CLIP_DISTANCE3,      GL_CLIP_DISTANCE4,
+    GL_CLIP_DISTANCE5, GL_CLIP_DISTANCE6,   GL_CLIP_DISTANCE7};
 
 // The pixel-unpack parameters set for uploads.
 inline constexpr std::array<GLenum, 8> kUnpackParameters = {
     GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,  GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_ROWS,
     GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_IMAGES, GL_UNPACK_SWAP_BYTES,   GL_UNPACK_LSB_FIRST};
 
-// The pixel-pack parameters set for readbacks.
-inline constexpr std::array<GLenum, 4> kPackParameters = {GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH,
-                                                          GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS};
+// The pixel-pack parameters set for readbacks: all of them (a caller's
+// GL_PACK_SKIP_IMAGES makes glGetTexImage of an array texture write past the
+// end of a tightly sized buffer; GL_PACK_SWAP_BYTES swaps a float's bytes).
+inline constexpr std::array<GLenum, 8> kPackParameters = {
+    GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,  GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_ROWS,
+    GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_IMAGES, GL_PACK_SWAP_BYTES,   GL_PACK_LSB_FIRST};
 
 // What a pass changes.
 struct GlStateDeclaration {
@@ -40,14 +48,16 @@ struct GlStateDeclaration {
   int uniform_binding_first = 0;
   int uniform_binding_count = 0;
   bool unpack = false;  // kUnpackParameters and GL_PIXEL_UNPACK_BUFFER
-  bool pack =
-      false;  // GL_PACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS, GL_PIXEL_PACK_BUFFER
+  bool pack = false;    // kPackParameters and GL_PIXEL_PACK_BUFFER
   // An image unit (>= 0; the context must have GlApi::compute_shaders) whose
   // binding it changes (texture, level, layered, layer, access, format).
   int image_unit = -1;
-  bool raster = false;  // kRasterCapabilities, the colour write mask, the polygon mode
-  bool depth = false;   // glDepthFunc and glDepthMask
-  bool blend = false;   // glBlendFuncSeparate and glBlendEquationSeparate
+  // kRasterCapabilities, the colour write mask, the polygon mode, the provoking
+  // vertex (llvmpipe interpolates from it: a caller's GL_FIRST_VERTEX_CONVENTION
+  // changes the sky in its last bits).
+  bool raster = false;
+  bool depth = false;  // glDepthFunc and glDepthMask
+  bool blend = false;  // glBlendFuncSeparate and glBlendEquationSeparate
 };
 
 class GlStateScope {
@@ -89,6 +99,7 @@ class GlStateScope {
   std::array<GLint, 6> image_{};
   std::array<GLboolean, 4> colour_mask_{};
   std::array<GLint, 2> polygon_mode_{};
+  GLint provoking_vertex_ = GL_LAST_VERTEX_CONVENTION;
   std::array<GLboolean, kRasterCapabilities.size()> enables_{};
   GLint depth_func_ = GL_LESS;
   GLboolean depth_mask_ = GL_TRUE;
@@ -103,7 +114,8 @@ void set_default_unpack_state(const GlApi& gl);
 // into client memory (and unbinds any pixel-pack buffer).
 void set_default_pack_state(const GlApi& gl);
 
-// Disables kRasterCapabilities and sets a full colour mask and filled polygons:
+// Disables kRasterCapabilities and sets a full colour mask, filled polygons
+// and the default provoking vertex (the last):
 // the state in which a pass writes exactly the values its shader outputs.
 void set_plain_raster_state(const GlApi& gl);
 

@@ -56,7 +56,9 @@ void MultipleScatteringPass::build(GLuint atmosphere_buffer, GLuint transmittanc
                                    GLuint sampler) const {
   const GlApi& gl = *gl_;
   GlStateDeclaration declared;
-  declared.texture_units = {bindings_.texture_unit};
+  // The units bind() binds: the transmittance table's and the previous
+  // iteration's (the multiple-scattering unit).
+  declared.texture_units = {bindings_.texture_unit, bindings_.multiple_scattering_unit()};
   const auto bind = [&](GLuint previous) {
     const auto unit = static_cast<GLuint>(bindings_.texture_unit);
     gl.ActiveTexture(GL_TEXTURE0 + unit);
