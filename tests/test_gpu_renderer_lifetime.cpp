@@ -262,8 +262,8 @@ GLboolean exists(const testing::GlTestFunctions& more, GlObjectKind kind, GLuint
 // pass, so every kind of object they make) is gone once they are: deleted
 // exactly once (no delete of a name not its own: no double delete through a
 // moved-from renderer, none of the caller's objects), and glIs* false on every
-// name. A shader deleted while attached to a program lives on until the
-// program goes (OpenGL 4.6, 7.3): glIsShader turns false with the program.
+// name. (A shader deleted while attached to a program would live on until
+// the program went, OpenGL 4.6 section 7.3: the renderer detaches first.)
 TEST(GpuRendererLifetime, DestroyedRenderersLeaveNoGlObjects) {
   HeadlessContext& context = shared_context();
   Result<gl::GlApi> gl = gl::GlApi::load(context.loader());
@@ -303,11 +303,16 @@ TEST(GpuRendererLifetime, DestroyedRenderersLeaveNoGlObjects) {
          {GlObjectKind::kTexture, GlObjectKind::kBuffer, GlObjectKind::kFramebuffer,
           GlObjectKind::kVertexArray, GlObjectKind::kSampler, GlObjectKind::kProgram,
           GlObjectKind::kShader}) {
-      EXPECT_FALSE(recorder.live(kind).empty()) << "no " << to_string(kind) << " recorded";
+      EXPECT_FALSE(recorder.created(kind).empty()) << "no " << to_string(kind) << " recorded";
     }
-    // The check can fail: the live programs exist now.
+    // The check can fail: the live programs exist now. Their shaders are
+    // detached after linking and deleted (gl_program.cpp), so none lives on:
+    // a shader deleted while still attached would live until its program went.
     for (GLuint program : recorder.live(GlObjectKind::kProgram)) {
       EXPECT_TRUE(more->IsProgram(program)) << program;
+    }
+    for (GLuint shader : recorder.created(GlObjectKind::kShader)) {
+      EXPECT_FALSE(more->IsShader(shader)) << "shader " << shader << " kept after linking";
     }
 
     // Moved: from a into a new renderer, then b over it (a's objects go), c
