@@ -33,27 +33,6 @@ using testing::shared_context;
 
 constexpr int kSize = 24;  // pixels, square targets
 
-QualitySettings fast_quality() {
-  QualitySettings q;
-  q.sky_view_width = 32;
-  q.sky_view_height = 16;
-  q.sky_view_samples = 8;
-  q.transmittance_width = 32;
-  q.transmittance_height = 16;
-  q.transmittance_samples = 16;
-  q.aerial_volume_width = 8;
-  q.aerial_volume_height = 8;
-  q.aerial_volume_depth = 8;
-  q.aerial_volume_samples = 4;
-  q.multiple_scattering_width = 8;
-  q.multiple_scattering_height = 4;
-  q.multiple_scattering_zenith_directions = 4;
-  q.multiple_scattering_azimuth_directions = 2;
-  q.multiple_scattering_samples = 4;
-  q.multiple_scattering_iterations = 1;
-  return q;
-}
-
 // The two renderers' settings: earth in the spectral mode, earth-hazy in RGB.
 struct Setup {
   AtmosphereParams params;
@@ -66,7 +45,7 @@ Result<SkyRenderer> make_renderer(const GlProcLoader& loader, const Setup& setup
                                   const RendererOptions& options = {}) {
   Result<SkyRenderer> r = SkyRenderer::create(loader, options);
   if (!r) return r;
-  for (Status s : {r->set_quality(fast_quality()), r->set_atmosphere(setup.params),
+  for (Status s : {r->set_quality(testing::small_tables_quality()), r->set_atmosphere(setup.params),
                    r->set_colour(setup.colour)}) {
     if (!s) return Error{s.message()};
   }
@@ -293,7 +272,7 @@ TEST(GpuRendererLifetime, DestroyedRenderersLeaveNoGlObjects) {
     foggy.fog = FogParams{};
     foggy.fog->mode = FogMode::kMedium;
     foggy.fog->extinction_per_m = SpectrumSpec::constant(1e-4);
-    QualitySettings other = fast_quality();
+    QualitySettings other = testing::small_tables_quality();
     other.transmittance_width = 16;
     other.aerial_volume_depth = 4;
     ASSERT_TRUE(c->set_atmosphere(foggy).ok() && c->set_quality(other).ok());

@@ -31,29 +31,6 @@ using testing::make_view;
 
 constexpr int kSize = 24;  // pixels, square targets
 
-// Small tables, so that every build is fast; the multiple-scattering table
-// iterates once (its two ping-pong textures).
-QualitySettings fast_quality() {
-  QualitySettings q;
-  q.sky_view_width = 32;
-  q.sky_view_height = 16;
-  q.sky_view_samples = 8;
-  q.transmittance_width = 32;
-  q.transmittance_height = 16;
-  q.transmittance_samples = 16;
-  q.aerial_volume_width = 8;
-  q.aerial_volume_height = 8;
-  q.aerial_volume_depth = 8;
-  q.aerial_volume_samples = 4;
-  q.multiple_scattering_width = 8;
-  q.multiple_scattering_height = 4;
-  q.multiple_scattering_zenith_directions = 4;
-  q.multiple_scattering_azimuth_directions = 2;
-  q.multiple_scattering_samples = 4;
-  q.multiple_scattering_iterations = 1;
-  return q;
-}
-
 SkyView fisheye() { return make_view(CameraModel::kFisheye, kSize, kSize, 1.0, 30.0, 20.0); }
 
 SceneView scene_view(DepthConvention depth) {
@@ -142,7 +119,7 @@ TEST(GpuStateContract, EveryEntryPointLeavesTheCallersStateAsItWas) {
       });
       ASSERT_TRUE(renderer.has_value());
       SkyRenderer& r = *renderer;
-      check("set_quality", [&] { return r.set_quality(fast_quality()); });
+      check("set_quality", [&] { return r.set_quality(testing::small_tables_quality()); });
       check("set_colour", [&] { return r.set_colour(colour); });
       check("set_atmosphere", [&] { return r.set_atmosphere(earth_hazy_preset()); });
       check("prepare (transmittance table, colour fit, multiple-scattering table)",
@@ -193,7 +170,7 @@ TEST(GpuStateContract, EveryEntryPointLeavesTheCallersStateAsItWas) {
       check("composite(SkyView), fog medium", [&] {
         return r.composite(fisheye(), f.composite_target(SceneDepth::kDistanceTexture));
       });
-      QualitySettings other = fast_quality();
+      QualitySettings other = testing::small_tables_quality();
       other.transmittance_width = 16;
       other.multiple_scattering_width = 4;
       other.sky_view_width = 16;
@@ -223,7 +200,8 @@ TEST(GpuStateContract, MovedRenderersKeepTheContract) {
   Result<SkyRenderer> a = SkyRenderer::create(f.context.loader());
   Result<SkyRenderer> b = SkyRenderer::create(f.context.loader());
   ASSERT_TRUE(a.ok() && b.ok());
-  ASSERT_TRUE(a->set_quality(fast_quality()).ok() && b->set_quality(fast_quality()).ok());
+  ASSERT_TRUE(a->set_quality(testing::small_tables_quality()).ok() &&
+              b->set_quality(testing::small_tables_quality()).ok());
   callers.apply();
   const GlStateSnapshot expected = GlStateSnapshot::capture(f.gl);
   ASSERT_TRUE(a->draw(fisheye(), f.target.draw_target()).ok());
@@ -248,7 +226,7 @@ TEST(GpuStateContract, OutputDoesNotDependOnTheCallersState) {
   CallersGlState callers(f.gl, f.more);
   Result<SkyRenderer> renderer = SkyRenderer::create(f.context.loader());
   ASSERT_TRUE(renderer.ok());
-  ASSERT_TRUE(renderer->set_quality(fast_quality()).ok());
+  ASSERT_TRUE(renderer->set_quality(testing::small_tables_quality()).ok());
   auto render = [&](bool hostile) -> Image {
     callers.reset();
     f.target.clear(0.5f);

@@ -79,6 +79,27 @@ Result<Image> composite_distance_scene(HeadlessContext& context, SkyRenderer& re
   return target->read();
 }
 
+QualitySettings small_tables_quality() {
+  QualitySettings q;
+  q.sky_view_width = 32;
+  q.sky_view_height = 16;
+  q.sky_view_samples = 8;
+  q.transmittance_width = 32;
+  q.transmittance_height = 16;
+  q.transmittance_samples = 16;
+  q.aerial_volume_width = 8;
+  q.aerial_volume_height = 8;
+  q.aerial_volume_depth = 8;
+  q.aerial_volume_samples = 4;
+  q.multiple_scattering_width = 8;
+  q.multiple_scattering_height = 4;
+  q.multiple_scattering_zenith_directions = 4;
+  q.multiple_scattering_azimuth_directions = 2;
+  q.multiple_scattering_samples = 4;
+  q.multiple_scattering_iterations = 1;
+  return q;
+}
+
 SkyView make_view(CameraModel model, int width, int height, double altitude_m,
                   double sun_elevation_deg, double sun_azimuth_deg) {
   SkyView view;

@@ -7,6 +7,7 @@
 
 #include "atmosphere/headless.h"
 #include "atmosphere/image.h"
+#include "atmosphere/quality.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/result.h"
 
@@ -39,6 +40,11 @@ Result<Image> composite_distance_scene(HeadlessContext& context, SkyRenderer& re
 // renderer against it.
 DrawOptions single_scattering_draw();
 CompositeOptions single_scattering_composite();
+
+// Small tables (sky view 32x16, transmittance 32x16, aerial volume 8^3,
+// multiple scattering 8x4 iterated once), so that the tests that build every
+// table many times stay fast; not for accuracy.
+QualitySettings small_tables_quality();
 
 // A view with the given camera model and size.
 SkyView make_view(CameraModel model, int width, int height, double altitude_m,
