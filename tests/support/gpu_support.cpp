@@ -42,7 +42,13 @@ Result<Image> render_view(SkyRenderer& renderer, const SkyView& view, const Draw
 Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& view,
                                        double distance_m, const glm::dvec3& colour,
                                        const CompositeOptions& options) {
-  HeadlessContext& context = shared_context();
+  return composite_distance_scene(shared_context(), renderer, view, distance_m, colour, options);
+}
+
+Result<Image> composite_distance_scene(HeadlessContext& context, SkyRenderer& renderer,
+                                       const SkyView& view, double distance_m,
+                                       const glm::dvec3& colour, const CompositeOptions& options) {
+  if (Status s = context.make_current(); !s) return Error{s.message()};
   Result<gl::GlApi> api = gl::GlApi::load(context.loader());
   if (!api) return Error{api.message()};
   const gl::GlApi& gl = *api;
@@ -71,6 +77,27 @@ Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& vie
   gl.DeleteTextures(1, &texture);
   if (!drawn) return Error{drawn.message()};
   return target->read();
+}
+
+QualitySettings small_tables_quality() {
+  QualitySettings q;
+  q.sky_view_width = 32;
+  q.sky_view_height = 16;
+  q.sky_view_samples = 8;
+  q.transmittance_width = 32;
+  q.transmittance_height = 16;
+  q.transmittance_samples = 16;
+  q.aerial_volume_width = 8;
+  q.aerial_volume_height = 8;
+  q.aerial_volume_depth = 8;
+  q.aerial_volume_samples = 4;
+  q.multiple_scattering_width = 8;
+  q.multiple_scattering_height = 4;
+  q.multiple_scattering_zenith_directions = 4;
+  q.multiple_scattering_azimuth_directions = 2;
+  q.multiple_scattering_samples = 4;
+  q.multiple_scattering_iterations = 1;
+  return q;
 }
 
 SkyView make_view(CameraModel model, int width, int height, double altitude_m,

@@ -7,6 +7,7 @@
 
 #include "atmosphere/headless.h"
 #include "atmosphere/image.h"
+#include "atmosphere/quality.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/result.h"
 
@@ -28,12 +29,22 @@ Result<Image> render_view(SkyRenderer& renderer, const SkyView& view,
 Result<Image> composite_distance_scene(SkyRenderer& renderer, const SkyView& view,
                                        double distance_m, const glm::dvec3& colour,
                                        const CompositeOptions& options = {});
+// The same in `context` (made current), with a renderer of that context.
+Result<Image> composite_distance_scene(HeadlessContext& context, SkyRenderer& renderer,
+                                       const SkyView& view, double distance_m,
+                                       const glm::dvec3& colour,
+                                       const CompositeOptions& options = {});
 
 // The options of a draw and a composite with single scattering only: what the
 // reference integrator computes (reference.h), for the tests that measure the
 // renderer against it.
 DrawOptions single_scattering_draw();
 CompositeOptions single_scattering_composite();
+
+// Small tables (sky view 32x16, transmittance 32x16, aerial volume 8^3,
+// multiple scattering 8x4 iterated once), so that the tests that build every
+// table many times stay fast; not for accuracy.
+QualitySettings small_tables_quality();
 
 // A view with the given camera model and size.
 SkyView make_view(CameraModel model, int width, int height, double altitude_m,
