@@ -404,7 +404,9 @@ std::string quality_table_to_json(const std::vector<QualityMeasurement>& table) 
     row["default"] = m.is_default;
     QualityMeasurement copy = m;
     for (const char* key : kNumberKeys) row[key] = rounded(*number_field(copy, key));
-    text += "  " + row.dump() + (i + 1 < table.size() ? ",\n" : "\n");
+    // replace: a config that is not valid UTF-8 must not make dump() throw.
+    text += "  " + row.dump(-1, ' ', false, Json::error_handler_t::replace) +
+            (i + 1 < table.size() ? ",\n" : "\n");
   }
   return text + "]\n";
 }
