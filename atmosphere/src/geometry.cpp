@@ -7,8 +7,8 @@
 
 namespace atmosphere {
 
-double safe_sqrt(double x) { return std::sqrt(std::max(x, 0.0)); }
-double clamp_cosine(double mu) { return std::clamp(mu, -1.0, 1.0); }
+double safe_sqrt(double x) noexcept { return std::sqrt(std::max(x, 0.0)); }
+double clamp_cosine(double mu) noexcept { return std::clamp(mu, -1.0, 1.0); }
 
 namespace {
 
@@ -46,27 +46,27 @@ std::optional<Interval> intersect_sphere(double r, double mu, double radius_m) {
   return roots(r * mu, r * safe_sqrt((1.0 - mu) * (1.0 + mu)), r, radius_m);
 }
 
-double distance_to_top(double r, double mu, double top_radius_m) {
+double distance_to_top(double r, double mu, double top_radius_m) noexcept {
   const auto hit = intersect_sphere(std::min(r, top_radius_m), mu, top_radius_m);
   return hit ? std::max(hit->far_m, 0.0) : 0.0;
 }
 
-bool ray_meets_ground(double r, double mu, double bottom_radius_m) {
+bool ray_meets_ground(double r, double mu, double bottom_radius_m) noexcept {
   if (mu >= 0.0) return false;
   const auto hit = intersect_sphere(r, mu, bottom_radius_m);
   return hit.has_value() && hit->far_m > 0.0 && hit->near_m >= 0.0 && hit->far_m > hit->near_m;
 }
 
-double distance_to_ground(double r, double mu, double bottom_radius_m) {
+double distance_to_ground(double r, double mu, double bottom_radius_m) noexcept {
   const auto hit = intersect_sphere(std::max(r, bottom_radius_m), mu, bottom_radius_m);
   return hit ? std::max(hit->near_m, 0.0) : 0.0;
 }
 
-double radius_at(double r, double mu, double t) {
+double radius_at(double r, double mu, double t) noexcept {
   return safe_sqrt(t * t + 2.0 * r * mu * t + r * r);
 }
 
-double mu_at(double r, double mu, double t) {
+double mu_at(double r, double mu, double t) noexcept {
   const double rt = radius_at(r, mu, t);
   return rt > 0.0 ? clamp_cosine((r * mu + t) / rt) : 1.0;
 }

@@ -23,6 +23,8 @@ enum class CameraModel {
                  // empty cells have no ray. World-aligned: yaw and pitch unused
 };
 
+// A camera's model and image; a plain value (SkyRenderer::draw() rejects a
+// width or height < 1).
 struct Camera {
   CameraModel model = CameraModel::kFisheye;
   int width = 512;                      // pixels

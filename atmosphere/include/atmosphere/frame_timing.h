@@ -20,6 +20,7 @@ class EmptyPass {
   // Builds the program in the current context (through `loader`).
   static Result<EmptyPass> create(const GlProcLoader& loader);
 
+  // Movable, not copyable; it owns its program and vertex array.
   EmptyPass(EmptyPass&&) noexcept;
   EmptyPass& operator=(EmptyPass&&) noexcept;
   ~EmptyPass();  // its context must be current
@@ -39,8 +40,10 @@ class EmptyPass {
 // Calls glFinish through the loader: times end there.
 class FrameClock {
  public:
+  // Loads glFinish through `loader` (an error if it has none). The clock keeps
+  // the function pointer only: use it with the loader's context current.
   static Result<FrameClock> create(const GlProcLoader& loader);
-  void finish() const;
+  void finish() const;  // glFinish: waits until the GPU has done everything queued
   // The wall-clock milliseconds of `frame` and everything it queued: glFinish,
   // then frame(), then glFinish.
   double time_ms(const std::function<void()>& frame) const;

@@ -26,15 +26,15 @@ std::optional<Interval> intersect_sphere(const glm::dvec3& origin, const glm::dv
 std::optional<Interval> intersect_sphere(double r, double mu, double radius_m);
 
 // Distance from radius r <= top along mu to the top sphere (its far root, >= 0).
-double distance_to_top(double r, double mu, double top_radius_m);
+double distance_to_top(double r, double mu, double top_radius_m) noexcept;
 // Whether the ray from r >= bottom along mu meets the ground sphere ahead.
-bool ray_meets_ground(double r, double mu, double bottom_radius_m);
+bool ray_meets_ground(double r, double mu, double bottom_radius_m) noexcept;
 // Distance to the ground (near root) for a ray that meets it.
-double distance_to_ground(double r, double mu, double bottom_radius_m);
+double distance_to_ground(double r, double mu, double bottom_radius_m) noexcept;
 
 // Radius and zenith cosine at distance t along the ray from (r, mu).
-double radius_at(double r, double mu, double t);
-double mu_at(double r, double mu, double t);
+double radius_at(double r, double mu, double t) noexcept;
+double mu_at(double r, double mu, double t) noexcept;
 
 // The part of a view ray inside the atmosphere: from start to end (m along the
 // ray, start >= 0), and whether it ends on the ground. Nothing if the ray misses
@@ -57,7 +57,9 @@ std::optional<AtmosphereSegment> atmosphere_segment(const glm::dvec3& origin, co
 std::optional<Interval> intersect_planet_shadow(const glm::dvec3& origin, const glm::dvec3& dir,
                                                 const glm::dvec3& sun, double bottom_radius_m);
 
-double safe_sqrt(double x);
-double clamp_cosine(double mu);
+// sqrt(max(x, 0)): a root whose argument rounding made slightly negative.
+double safe_sqrt(double x) noexcept;
+// mu clamped to [-1, 1].
+double clamp_cosine(double mu) noexcept;
 
 }  // namespace atmosphere

@@ -24,10 +24,14 @@ class HeadlessContext {
   // create a core context of that version.
   static Result<HeadlessContext> create(int major_version = 3, int minor_version = 3);
 
+  // Movable, not copyable; the destructor destroys the OSMesa context (and its
+  // frame buffer), so destroy every renderer and target made in it first.
   HeadlessContext(HeadlessContext&&) noexcept;
   HeadlessContext& operator=(HeadlessContext&&) noexcept;
   ~HeadlessContext();
 
+  // Makes this context current on the calling thread (an error if OSMesa
+  // refuses).
   Status make_current();
   // OSMesaGetProcAddress, as a loader for SkyRenderer::create and friends.
   GlProcLoader loader() const;
@@ -47,13 +51,19 @@ class HeadlessContext {
 class OffscreenTarget {
  public:
   enum class Format { kRgba32f, kRgba8 };
+  // width x height pixels (each in [1, GL_MAX_RENDERBUFFER_SIZE]) in the
+  // current context, through `loader`; an error names the size or GL's
+  // complaint.
   static Result<OffscreenTarget> create(const GlProcLoader& loader, int width, int height,
                                         Format format = Format::kRgba32f);
 
+  // Movable, not copyable; the destructor deletes the GL objects (its context
+  // must be current).
   OffscreenTarget(OffscreenTarget&&) noexcept;
   OffscreenTarget& operator=(OffscreenTarget&&) noexcept;
   ~OffscreenTarget();
 
+  // The GL names (owned by the target: do not delete them) and the size.
   unsigned framebuffer() const;
   unsigned colour_texture() const;
   int width() const;

@@ -15,7 +15,10 @@ struct Image {
   std::vector<glm::vec4> pixels;  // width * height, row-major from the top
 
   Image() = default;
+  // w x h pixels (each >= 0), all (0, 0, 0, 0).
   Image(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h) {}
+  // Pixel (x, y), 0 <= x < width, 0 <= y < height from the top-left; not
+  // bounds-checked (it is in the inner loops).
   glm::vec4& at(int x, int y) { return pixels[static_cast<size_t>(y) * width + x]; }
   const glm::vec4& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
 };

@@ -21,6 +21,8 @@ struct RayleighMedium {
   DensityProfile density;
 };
 
+// The aerosols' phase function (phase.h): Henyey-Greenstein, or Cornette-Shanks
+// (its Rayleigh-like correction), both with the asymmetry g.
 enum class MiePhaseModel { kHenyeyGreenstein, kCornetteShanks };
 
 // Aerosols: scattering and absorption (extinction - scattering).
@@ -68,14 +70,18 @@ Status validate(const AtmosphereParams& params);
 // reports line and column), then validate. `source` names the text in messages.
 Result<AtmosphereParams> params_from_json(std::string_view text,
                                           std::string_view source = "parameters");
+// The same for a file's contents (an error names the path if it cannot be read).
 Result<AtmosphereParams> load_params_file(const std::string& path);
+// The parameters as JSON text in the file format, every field written, which
+// params_from_json reads back to the same parameters (tests/test_params_json.cpp:
+// the round trip).
 std::string params_to_json(const AtmosphereParams& params);
 
 // A fog section on its own (the value of the "fog" key of a parameter file, as
 // atmosphere-render --fog-params takes it), parsed strictly and validated. Paths
 // in messages start with "fog.".
 Result<FogParams> fog_from_json(std::string_view text, std::string_view source = "fog");
-Result<FogParams> load_fog_file(const std::string& path);
+Result<FogParams> load_fog_file(const std::string& path);  // a file's contents, as above
 
 // The JSON syntax check the parameter files get, for the tools' own JSON files
 // (e.g. a sweep's spec): `text` is one well-formed document (else the line and

@@ -60,7 +60,8 @@ struct ScenePoint {
 };
 // The scene point that the ray from planet-centred `position_m` along unit
 // `direction` meets, or nothing (the sky). render() calls it from several
-// threads at once, so it must be safe to call concurrently.
+// threads at once, so it must be safe to call concurrently, and it must not
+// throw (an exception on a worker thread ends the program).
 using Scene = std::function<std::optional<ScenePoint>(const glm::dvec3& position_m,
                                                       const glm::dvec3& direction)>;
 

@@ -118,7 +118,8 @@ struct ColourSettings {
   ColourMode mode = ColourMode::kSpectral;
   std::vector<double> wavelengths_nm;  // distinct, any order, in [360, 830], 1..kMaxWavelengths
 
-  static ColourSettings rgb();
+  static ColourSettings rgb();  // kRgb at rgb_wavelengths_nm()
+  // kSpectral at uniform_wavelengths(count), count in [1, kMaxWavelengths].
   static ColourSettings spectral(int count = kDefaultSpectralWavelengths);
 
   // The default of spectral(): the fewest uniform wavelengths that meet mean <= 1%
@@ -299,13 +300,22 @@ class SkyRenderer {
   static Result<SkyRenderer> create(const GlProcLoader& loader,
                                     const RendererOptions& options = {});
 
+  // Movable (the GL objects move with it), not copyable. Not thread-safe: one
+  // thread at a time, the one where its context is current for the calls
+  // that draw or build (set_*() need no context).
   SkyRenderer(SkyRenderer&&) noexcept;
   SkyRenderer& operator=(SkyRenderer&&) noexcept;
   ~SkyRenderer();  // deletes its GL objects: its context must be current
 
   // Validates and stores; the table is rebuilt on the next prepare()/draw() only
   // if the parameters differ from the current ones. Needs no current context.
+  // A call that fails changes nothing (the renderer keeps what it had); so do
+  // set_colour() and set_quality().
   Status set_atmosphere(const AtmosphereParams& params);
+  // The wavelengths and colour mode (ColourSettings above: an error for an
+  // empty, out-of-range or repeated wavelength list, or more than
+  // kMaxWavelengths); a change rebuilds what depends on it (tables, the
+  // uniforms, a program whose band count changed) on the next draw.
   Status set_colour(const ColourSettings& colour);
   // The tables' methods, sizes and sample counts (quality.h); what changes is
   // rebuilt on the next draw.
@@ -334,7 +344,9 @@ class SkyRenderer {
   Status composite(const SkyView& view, const CompositeTarget& target,
                    const CompositeOptions& options = {});
 
+  // What the last call rebuilt and skipped (valid until the next call).
   const RenderReport& last_report() const;
+  // The settings in effect (the last accepted set_*() values).
   const AtmosphereParams& atmosphere() const;
   const ColourSettings& colour() const;
   const QualitySettings& quality() const;

@@ -12,9 +12,13 @@ constexpr double kMinWavelengthNm = 360.0;
 constexpr double kMaxWavelengthNm = 830.0;
 
 // `count` evenly spaced wavelengths in nm over [360, 830], both ends included:
-// 48 gives 360, 370, ..., 830 (10 nm steps), the reference's default; 1 gives 550.
+// 48 gives 360, 370, ..., 830 (10 nm steps), the reference's default; 1 gives 550;
+// 0 or less gives none.
 std::vector<double> uniform_wavelengths(int count);
 
+// A spectrum as the parameters give it (a coefficient in m^-1, an albedo, an
+// irradiance in W m^-2 nm^-1: the unit is the field's that holds it). A plain
+// value; validate(params) checks the specs it holds.
 struct SpectrumSpec {
   enum class Kind { kConstant, kPowerLaw, kTable };
   Kind kind = Kind::kConstant;
@@ -27,6 +31,8 @@ struct SpectrumSpec {
   std::vector<double> nm;
   std::vector<double> values;
 
+  // The three kinds (fields as above); table() takes nm strictly increasing and
+  // one value per nm (validate() checks).
   static SpectrumSpec constant(double value);
   static SpectrumSpec power_law(double value_at, double at_nm, double exponent);
   static SpectrumSpec table(std::vector<double> nm, std::vector<double> values);
