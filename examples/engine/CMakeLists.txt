@@ -34,8 +34,6 @@ add_executable(atmosphere-example-engine
   gl_objects.cpp
   engine_camera.cpp
   scene.cpp
-  sun_light.cpp
-  sky_light.cpp
   frame.cpp
   frame_probes.cpp)
 target_include_directories(atmosphere-example-engine SYSTEM PRIVATE

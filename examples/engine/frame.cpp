@@ -19,7 +19,7 @@ constexpr GLuint kAlbedoAttribute = 2;
 
 // The engine's geometry shading: Lambertian surfaces lit by the sun and the
 // sky, radiance = albedo / pi * (E_sun max(0, n . l) + E_sky (1 + n . up) / 2),
-// in cd m^-2 because the illuminances are in lx (sun_light.h, sky_light.h).
+// in cd m^-2 because the illuminances are in lx (lighting.h).
 // The sky term is the horizontal surface's irradiance, scaled by the fraction
 // of the sky dome a tilted surface sees (a wall half, a floor all of it).
 constexpr const char* kGeometryVertexShader = R"(#version 330 core

@@ -6,7 +6,7 @@
 // Per frame, in order (Frame::render):
 //  1. The engine's opaque pass into [colour + depth]: clear the depth to the
 //     far plane (0 for reversed Z, 1 for standard), draw the geometry with its
-//     own lighting, in cd m^-2 (sun_light.h).
+//     own lighting, in cd m^-2 (lighting.h).
 //  2. SkyRenderer::draw(SceneView, {framebuffer [colour + depth]}): the sky,
 //     drawn at the far plane with the depth test on and depth writes off, so
 //     it lands only where step 1 left the depth at the far plane. Writes the
@@ -29,21 +29,21 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
+#include "atmosphere/lighting.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/result.h"
 #include "atmosphere/scene_view.h"
 #include "gl_functions.h"
 #include "gl_objects.h"
 #include "scene.h"
-#include "sun_light.h"
 
 namespace example_engine {
 
 // What the engine's own passes need to know this frame.
 struct FrameInputs {
   atmosphere::SceneView view;  // the camera, its depth convention, the sun, the planet
-  SunLight sun;                // for the geometry's lighting
-  glm::dvec3 sky_lux_up{0.0};  // the sky's irradiance on a horizontal surface, lx (sky_light.h)
+  atmosphere::SunLight sun;    // for the geometry's lighting (lighting.h)
+  glm::dvec3 sky_lux_up{0.0};  // the sky's irradiance on a horizontal surface, lx (lighting.h)
   double exposure = 1.0;       // cd^-1 m^2: scene luminance -> tone mapper input
 };
 

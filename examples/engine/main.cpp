@@ -14,14 +14,17 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 
+#include "atmosphere/camera.h"
 #include "atmosphere/headless.h"
 #include "atmosphere/image_io.h"
+#include "atmosphere/lighting.h"
 #include "atmosphere/params.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/scene_view.h"
@@ -32,8 +35,6 @@
 #include "gl_functions.h"
 #include "options.h"
 #include "scene.h"
-#include "sky_light.h"
-#include "sun_light.h"
 
 namespace example_engine {
 namespace {
@@ -138,12 +139,17 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
   FrameInputs inputs;
   // The engine's exposure for its tone mapper. The module's output is linear
   // sRGB radiance in cd m^-2 (Y is the luminance) and the engine lights its
-  // geometry in the same unit (sun_light.h), so the whole frame is scaled
+  // geometry in the same unit (lighting.h), so the whole frame is scaled
   // alike: a camera at exposure value EV100 maps the luminance 1.2 * 2^EV100
   // cd m^-2 to the top of its range (the saturation-based convention of
   // Lagarde and de Rousiers, "Moving Frostbite to PBR", 2014). A daylight sky
   // is 2e3-1e4 cd m^-2; EV100 14 maps 2e4 to 1.
   inputs.exposure = 1.0 / (1.2 * std::exp2(options.ev100));
+
+  // The sky's light for the engine's ambient term: its tables are built once
+  // per atmosphere (about 1 s on the CPU), then each query is a few marches.
+  atmosphere::Result<atmosphere::SkyLight> sky_light = atmosphere::SkyLight::create(params);
+  if (!sky_light) return fail("the sky's light: " + sky_light.message(), kExitFailure);
 
   atmosphere::DrawOptions sky_options;  // linear output, sun disk, ground, multiple scattering
   atmosphere::CompositeOptions composite_options;
@@ -171,14 +177,23 @@ int run(const Options& options, const atmosphere::GlProcLoader& loader, GLFWwind
     const double sun_elevation = state.sun_elevation_deg * kDegree;
     if (sun_moved || moved) {
       // The engine's own sun and sky light follow the sun and the camera's
-      // altitude (0.3 ms on the CPU for the sun, a small environment map
-      // drawn by the module for the sky); the module itself notices the new
-      // sun direction in the SceneView and rebuilds its sky-view table.
-      inputs.sun = sun_light(params, state.camera.position.y, sun_elevation);
-      atmosphere::Result<glm::dvec3> sky =
-          sky_irradiance_up(gl, renderer.value(), state.camera.position.y, sun_elevation);
-      if (!sky) return fail(sky.message(), kExitFailure);
-      inputs.sky_lux_up = *sky;
+      // altitude, from the module's lighting calls (lighting.h: CPU only, any
+      // thread; about 0.1 ms for the sun and 12 ms for the sky). They work in
+      // the module's frame, +z up, where the sun's direction is its elevation
+      // (the azimuth does not change a horizontal surface's light). The module
+      // itself notices the new sun direction in the SceneView and rebuilds its
+      // sky-view table.
+      const glm::dvec3 sun_direction = atmosphere::direction_from_angles(sun_elevation, 0.0);
+      const double altitude_m =
+          std::clamp(state.camera.position.y, 0.0, params.top_radius_m - params.bottom_radius_m);
+      atmosphere::Result<atmosphere::SunLight> sun =
+          atmosphere::sun_light(params, altitude_m, sun_direction);
+      if (!sun) return fail("the sun's light: " + sun.message(), kExitFailure);
+      inputs.sun = *sun;
+      atmosphere::Result<atmosphere::SkyIrradiance> sky =
+          sky_light->irradiance(altitude_m, sun_direction);
+      if (!sky) return fail("the sky's light: " + sky.message(), kExitFailure);
+      inputs.sky_lux_up = sky->horizontal_lux;
       if (n == 1) {
         const auto luminance = [](const glm::dvec3& c) {
           return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;  // Y of linear sRGB
