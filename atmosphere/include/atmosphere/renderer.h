@@ -29,9 +29,10 @@
 // parameters they depend on or the wavelengths change (not a GL fog mode);
 // the atmosphere's uniform buffer is re-sent only when the atmosphere, its fog
 // or the colour change; the programs are built once. A change of any
-// atmosphere parameter, everything rebuilt, costs 4.7 ms (spectral, 24
-// wavelengths) to 14.7 ms (RGB, its colour fit included) on llvmpipe on one
-// thread at the default quality (README, bench_gpu_tables). last_report()
+// atmosphere parameter, everything rebuilt (the multiple-scattering table
+// included), costs 153 ms (spectral, 24 wavelengths) or 39.8 ms (RGB, its
+// colour fit included) on llvmpipe on one thread at the default quality
+// (README, bench_gpu_tables). last_report()
 // says what the last call rebuilt and what it skipped.
 //
 // GL state. Each call changes, and restores before it returns, exactly the
