@@ -37,6 +37,23 @@ constexpr GLenum kEnabled[] = {
     GL_SAMPLE_COVERAGE, GL_CLIP_DISTANCE0};
 constexpr GLenum kDisabled[] = {GL_MULTISAMPLE, GL_DITHER};
 
+// Every pack and unpack parameter: the caller's value, and a fresh context's.
+struct PixelStore {
+  GLenum parameter;
+  GLint callers;
+  GLint fresh;
+};
+constexpr PixelStore kPixelStore[] = {
+    {GL_PACK_ALIGNMENT, 2, 4},          {GL_PACK_ROW_LENGTH, 5, 0},
+    {GL_PACK_IMAGE_HEIGHT, 3, 0},       {GL_PACK_SKIP_ROWS, 1, 0},
+    {GL_PACK_SKIP_PIXELS, 2, 0},        {GL_PACK_SKIP_IMAGES, 1, 0},
+    {GL_PACK_SWAP_BYTES, GL_TRUE, 0},   {GL_PACK_LSB_FIRST, GL_TRUE, 0},
+    {GL_UNPACK_ALIGNMENT, 1, 4},        {GL_UNPACK_ROW_LENGTH, 7, 0},
+    {GL_UNPACK_IMAGE_HEIGHT, 4, 0},     {GL_UNPACK_SKIP_ROWS, 2, 0},
+    {GL_UNPACK_SKIP_PIXELS, 3, 0},      {GL_UNPACK_SKIP_IMAGES, 1, 0},
+    {GL_UNPACK_SWAP_BYTES, GL_TRUE, 0}, {GL_UNPACK_LSB_FIRST, GL_TRUE, 0},
+};
+
 }  // namespace
 
 CallersGlState::CallersGlState(const gl::GlApi& gl, const GlTestFunctions& more)
@@ -164,18 +181,7 @@ void CallersGlState::apply() const {
   more.PrimitiveRestartIndex(65535);
   more.PointSize(3.0f);
   gl.ClearColor(0.1f, 0.2f, 0.3f, 0.4f);
-  const GLenum pack[] = {GL_PACK_ALIGNMENT,  GL_PACK_ROW_LENGTH,  GL_PACK_IMAGE_HEIGHT,
-                         GL_PACK_SKIP_ROWS,  GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_IMAGES,
-                         GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST};
-  const GLenum unpack[] = {GL_UNPACK_ALIGNMENT,  GL_UNPACK_ROW_LENGTH,  GL_UNPACK_IMAGE_HEIGHT,
-                           GL_UNPACK_SKIP_ROWS,  GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_IMAGES,
-                           GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST};
-  const GLint pack_values[] = {2, 5, 3, 1, 2, 1, GL_TRUE, GL_TRUE};
-  const GLint unpack_values[] = {1, 7, 4, 2, 3, 1, GL_TRUE, GL_TRUE};
-  for (int i = 0; i < 8; ++i) {
-    gl.PixelStorei(pack[i], pack_values[i]);
-    gl.PixelStorei(unpack[i], unpack_values[i]);
-  }
+  for (const PixelStore& p : kPixelStore) gl.PixelStorei(p.parameter, p.callers);
 }
 
 void CallersGlState::reset() const {
@@ -227,13 +233,7 @@ void CallersGlState::reset() const {
   more.PrimitiveRestartIndex(0);
   more.PointSize(1.0f);
   gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  for (GLenum p : {GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT}) gl.PixelStorei(p, 4);
-  for (GLenum p : {GL_PACK_ROW_LENGTH, GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS,
-                   GL_PACK_SKIP_IMAGES, GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_UNPACK_ROW_LENGTH,
-                   GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS,
-                   GL_UNPACK_SKIP_IMAGES, GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST}) {
-    gl.PixelStorei(p, 0);
-  }
+  for (const PixelStore& p : kPixelStore) gl.PixelStorei(p.parameter, p.fresh);
   // Scissor box and viewport: a fresh context's are the default framebuffer's
   // size; the tests that reset set their own viewport before drawing.
 }
