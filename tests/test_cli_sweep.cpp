@@ -455,6 +455,11 @@ TEST_F(CliSweep, BadSpecsFailCleanlyAndWriteNothing) {
        {"axes[1] (yaw_deg)", "earlier axis"}},
       {"{" + base + R"(, "check": {"thresholds": "mean=often"}})", {"check.thresholds"}},
       {"{" + base + R"(, "sun_disk": "no"})", {"sun_disk: expected true or false"}},
+      // The gpu backend's wavelength range, the same on both sides of it.
+      {R"({"camera": "equirect", "size": "16x8", "axes": [{"field": "wavelengths",
+                                                          "values": [0, 65]}]})",
+       {"axes[0] (wavelengths): values[0] = 0: wavelengths: 0 is out of range; valid: 1..64",
+        "axes[0] (wavelengths): values[1] = 65: wavelengths: 65 is out of range; valid: 1..64"}},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string spec = write_spec("bad" + std::to_string(i) + ".json", cases[i].spec);

@@ -103,6 +103,10 @@ struct RenderOutput {
   std::optional<Rebuilds> rebuilds;
 };
 
+// The most wavelengths a spectral backend takes (the reference's limit; a
+// backend may take fewer: Backend::max_wavelengths).
+constexpr int kMaxWavelengthCount = 1000;
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -118,6 +122,10 @@ class Backend {
     (void)options;
     return atmosphere::Status::ok_status();
   }
+
+  // The largest RenderOptions::wavelengths this backend takes: prepare_render
+  // checks the count against it, so that one message states the valid range.
+  virtual int max_wavelengths() const { return kMaxWavelengthCount; }
 
   // Renders. `params` has been validated; `view` has the size and camera. An
   // error is a failure at run time (exit code 1). A backend may keep state

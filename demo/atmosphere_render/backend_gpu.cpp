@@ -170,13 +170,10 @@ class GpuBackend final : public Backend {
                                "' is not valid for the gpu backend; valid: 1 (single "
                                "scattering) or all (the multiple-scattering table, the default)"};
     }
-    Status s = check_int_range("--gpu-view-samples", view_samples_, 1, 1024);
-    if (s && options.wavelengths) {
-      s = check_int_range("--wavelengths", *options.wavelengths, 1,
-                          atmosphere::ColourSettings::kMaxWavelengths);
-    }
-    return s;
+    return check_int_range("--gpu-view-samples", view_samples_, 1, 1024);
   }
+
+  int max_wavelengths() const override { return atmosphere::ColourSettings::kMaxWavelengths; }
 
   Result<RenderOutput> render(const atmosphere::AtmosphereParams& params,
                               const atmosphere::SkyView& view,

@@ -213,7 +213,18 @@ int run_render(CLI::App& app, RenderArgs& args) {
                     choice->measured.config;
     }
   }
-  auto prepared = prepare_render(settings, SettingNames::kFlags);
+  // The backend (its limits are part of checking the settings).
+  Backend* backend = nullptr;
+  std::vector<std::string> backend_names;
+  for (RenderArgs::Entry& entry : args.backends) {
+    backend_names.push_back(entry.info.name);
+    if (entry.info.name == args.backend) backend = entry.backend.get();
+  }
+  if (backend == nullptr) {
+    return usage("--backend: unknown backend '" + args.backend +
+                 "'; valid: " + join(backend_names));
+  }
+  auto prepared = prepare_render(settings, SettingNames::kFlags, *backend);
   if (!prepared) return usage(prepared.message());
   RenderOptions& options = prepared->options;
   if (budget_quality) options.quality = budget_quality;
@@ -226,17 +237,6 @@ int run_render(CLI::App& app, RenderArgs& args) {
     return usage(s.message());
   }
 
-  // The backend.
-  Backend* backend = nullptr;
-  std::vector<std::string> backend_names;
-  for (RenderArgs::Entry& entry : args.backends) {
-    backend_names.push_back(entry.info.name);
-    if (entry.info.name == args.backend) backend = entry.backend.get();
-  }
-  if (backend == nullptr) {
-    return usage("--backend: unknown backend '" + args.backend +
-                 "'; valid: " + join(backend_names));
-  }
   if (const atmosphere::Status s = backend->check_options(options); !s) {
     return usage(s.message());
   }
@@ -368,9 +368,16 @@ Command add_render_command(CLI::App& parent) {
     args->backends.push_back({info, info.create()});
   }
   app->add_option("--backend", args->backend, backend_help)->capture_default_str();
+  std::string wavelength_ranges;  // each backend's valid counts, e.g. "1..64 for gpu"
+  for (const RenderArgs::Entry& entry : args->backends) {
+    wavelength_ranges += (wavelength_ranges.empty() ? "" : ", ") + std::string("1..") +
+                         std::to_string(entry.backend->max_wavelengths()) + " for " +
+                         entry.info.name;
+  }
   app->add_option("--wavelengths", args->wavelengths,
-                  "Number of wavelengths, uniform over 360-830 nm (spectral backends; "
-                  "default: the backend's, 48 for the reference, 16 for its path tracer)");
+                  "Number of wavelengths, uniform over 360-830 nm (spectral backends; " +
+                      wavelength_ranges +
+                      "; default: the backend's, 48 for the reference, 16 for its path tracer)");
   app->add_option("-o,--output", args->output,
                   "Output file: .png (tone-mapped sRGB, 8-bit), or linear sRGB in cd m^-2: "
                   ".pfm or .exr (32-bit float), .hdr (Radiance RGBE)")

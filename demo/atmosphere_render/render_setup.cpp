@@ -69,7 +69,7 @@ bool camera_default_size(const std::string& camera, Size* size) {
 }
 
 Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames names,
-                                      bool build_scene) {
+                                      const Backend& backend, bool build_scene) {
   const auto name = [names](const Name& n) {
     return std::string(names == SettingNames::kFlags ? n.flag : n.field);
   };
@@ -122,9 +122,10 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   options.sun_disk = s.sun_disk;
   options.scattering_orders = s.scattering_orders;
   if (s.wavelengths) {
-    const Status st = check_int_range(name(kWavelengths), *s.wavelengths, 1, kMaxWavelengthCount);
+    const Status st =
+        check_int_range(name(kWavelengths), *s.wavelengths, 1, backend.max_wavelengths());
     if (!st) return Error{st.message()};
-    options.wavelengths = s.wavelengths;
+    options.wavelengths = static_cast<int>(*s.wavelengths);
   }
   if (s.quality) {
     // A preset's name, or a configuration as `bench` names it (key=value ...).

@@ -33,13 +33,13 @@ struct RenderSettings {
   // The scene in front of the sky: kNone, kDistance (distance_m and colour
   // checked by the caller) or kDemo (built here, for the view's sun).
   RenderScene scene;
-  std::optional<int> wavelengths;  // [1, kMaxWavelengthCount]
+  // [1, the backend's max_wavelengths()]; as given (a sweep's JSON integer may
+  // not fit an int), so that prepare_render states the one valid range.
+  std::optional<long long> wavelengths;
   // A quality preset's name or a configuration as `bench` names it (key=value ...).
   std::optional<std::string> quality;
   std::optional<std::string> scattering_orders;  // "1", "N", "all": the backend checks it
 };
-
-constexpr int kMaxWavelengthCount = 1000;
 
 // How messages name the settings.
 enum class SettingNames {
@@ -58,8 +58,10 @@ struct PreparedRender {
 // Checks every setting (the first problem is the error, a usage error) and
 // builds the view and the options; the demo scene is built for the view's sun
 // unless `build_scene` is false (a check only: options.scene.demo stays empty).
+// The wavelength count is checked against `backend`'s max_wavelengths().
 atmosphere::Result<PreparedRender> prepare_render(const RenderSettings& settings,
-                                                  SettingNames names, bool build_scene = true);
+                                                  SettingNames names, const Backend& backend,
+                                                  bool build_scene = true);
 
 // The cameras, e.g. "fisheye, perspective, equirect".
 std::string camera_names();

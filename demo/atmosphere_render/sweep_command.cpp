@@ -478,7 +478,7 @@ int run_sweep(CLI::App& app, SweepArgs& args) {
         scope.empty() ? 0.0 : static_cast<double>(skipped) / static_cast<double>(scope.size()));
     for (std::size_t t = 0; t < todo.size() && g_stop_signal == 0; ++t) {
       const SweepPoint& point = spec.points[todo[t]];
-      auto prepared = prepare_render(point.settings, SettingNames::kFields);
+      auto prepared = prepare_render(point.settings, SettingNames::kFields, *backend);
       if (!prepared) {
         failure = point.name + ": " + prepared.message();
         break;

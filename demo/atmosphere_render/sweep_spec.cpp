@@ -220,11 +220,8 @@ Status apply_view_field(const ViewField& field, const Json& value, RenderSetting
       if (!value.is_number_integer()) {
         return Error{"expected an integer, got " + json_type(value) + " " + short_json(value)};
       }
-      if (value.get<long long>() < 1 || value.get<long long>() > kMaxWavelengthCount) {
-        return Error{value.dump() + " is out of range; valid: 1.." +
-                     std::to_string(kMaxWavelengthCount)};
-      }
-      s->wavelengths = static_cast<int>(value.get<long long>());
+      // The range is the backend's: prepare_render checks it.
+      s->wavelengths = value.get<long long>();
       return Status::ok_status();
     case ViewField::Type::kString:
       if (!value.is_string()) return Error{"expected a string, got " + json_type(value)};
@@ -782,7 +779,7 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
       if (f == "wavelengths") probe.wavelengths = defaults.wavelengths;
       if (f == "scattering_orders") probe.scattering_orders = defaults.scattering_orders;
     }
-    auto prepared = prepare_render(probe, SettingNames::kFields, false);
+    auto prepared = prepare_render(probe, SettingNames::kFields, *backend, false);
     if (!prepared) {
       add_lines(problems, "", prepared.message());
     } else if (Status s = backend->check_options(prepared->options); !s) {
@@ -805,7 +802,7 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
       } else {
         RenderSettings probe = settings;
         (void)apply_view_field(*find_view_field(axis.field), axis.values[j], &probe);
-        auto prepared = prepare_render(probe, SettingNames::kFields, false);
+        auto prepared = prepare_render(probe, SettingNames::kFields, *backend, false);
         if (!prepared) {
           add_lines(problems, at, prepared.message());
         } else if (Status s = backend->check_options(prepared->options); !s) {
@@ -878,7 +875,7 @@ Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& fi
     }
     point.atmosphere = known_atmosphere->second;
     // The combination of view settings (each value passed on its own above).
-    auto prepared = prepare_render(point.settings, SettingNames::kFields, false);
+    auto prepared = prepare_render(point.settings, SettingNames::kFields, *backend, false);
     if (!prepared) {
       add_lines(problems,
                 "point " + std::to_string(p) + " (" + view_axes + "): ", prepared.message());
