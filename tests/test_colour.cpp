@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "atmosphere/colour.h"
+#include "atmosphere/params.h"
+#include "atmosphere/reference.h"
 #include "atmosphere/spectral_data.h"
 #include "atmosphere/units.h"
 
@@ -83,6 +85,31 @@ TEST(Colour, ToneMapAndEncoding) {
   EXPECT_EQ(to_srgb8(1.0), 255);
   EXPECT_EQ(to_srgb8(2.0), 255);
   EXPECT_EQ(to_srgb8(0.2), 124);  // 0.2 encodes to 0.4845, 123.55 in 8 bits
+}
+
+// README (the output formats): a sunset horizon is outside the sRGB gamut. The
+// spectrum is non-negative at every wavelength and so is its XYZ, but its linear
+// sRGB has a negative blue channel; PFM and EXR keep it, the tone map of a PNG
+// clamps it to 0.
+TEST(Colour, SunsetHorizonIsOutsideTheSrgbGamutAndThePngClampsIt) {
+  const AtmosphereParams earth = earth_preset();
+  ReferenceOptions options;
+  options.sun_disk = false;
+  const ReferenceIntegrator reference(earth, options);
+  // On the ground, looking at the horizon toward the sun on the horizon.
+  const glm::dvec3 toward_sun(1.0, 0.0, 0.0);
+  const RayResult ray = reference.trace({0.0, 0.0, earth.bottom_radius_m}, toward_sun, toward_sun);
+  for (const double radiance : ray.radiance) EXPECT_GE(radiance, 0.0);
+  const glm::dvec3 xyz =
+      spectrum_to_xyz(spectrum_to_xyz_weights(options.wavelengths_nm), ray.radiance);
+  EXPECT_GT(xyz.x, 0.0);
+  EXPECT_GT(xyz.y, 0.0);
+  EXPECT_GT(xyz.z, 0.0);
+  const glm::dvec3 rgb = xyz_to_linear_srgb(xyz);
+  EXPECT_GT(rgb.x, 0.0);
+  EXPECT_GT(rgb.y, 0.0);
+  EXPECT_LT(rgb.z, 0.0) << "linear sRGB (" << rgb.x << ", " << rgb.y << ", " << rgb.z << ")";
+  EXPECT_EQ(tone_map(rgb, 1e-4).z, 0.0);
 }
 
 }  // namespace
