@@ -12,6 +12,7 @@ set(ATMOSPHERE_RENDER_SUPPORT_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/engine_gl.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/demo_frame.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/cli_common.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/stdout_check.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render/snapshot_check.cpp)
 add_library(atmosphere_render_support STATIC ${ATMOSPHERE_RENDER_SUPPORT_SOURCES})
 target_include_directories(atmosphere_render_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_render)
@@ -31,8 +32,8 @@ atmosphere_warnings(atmosphere-render)
 
 # atmosphere-compare: the GPU-vs-reference table at any size.
 add_executable(atmosphere-compare ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere_compare/main.cpp)
-target_link_libraries(atmosphere-compare PRIVATE atmosphere::atmosphere atmosphere::headless
-                                                 CLI11::CLI11)
+target_link_libraries(atmosphere-compare PRIVATE atmosphere_render_support atmosphere::atmosphere
+                                                 atmosphere::headless CLI11::CLI11)
 atmosphere_warnings(atmosphere-compare)
 
 # atmosphere-demo: the interactive window (GLFW 3.3, Dear ImGui's GLFW and

@@ -46,12 +46,16 @@ foreach(source ${ATMOSPHERE_TEST_SOURCES})
     ATMOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ATMOSPHERE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
     ATMOSPHERE_RENDER_EXE="$<$<TARGET_EXISTS:atmosphere-render>:$<TARGET_FILE:atmosphere-render>>"
-    ATMOSPHERE_DEMO_EXE="$<$<TARGET_EXISTS:atmosphere-demo>:$<TARGET_FILE:atmosphere-demo>>")
+    ATMOSPHERE_DEMO_EXE="$<$<TARGET_EXISTS:atmosphere-demo>:$<TARGET_FILE:atmosphere-demo>>"
+    ATMOSPHERE_COMPARE_EXE="$<$<TARGET_EXISTS:atmosphere-compare>:$<TARGET_FILE:atmosphere-compare>>")
   if(TARGET atmosphere-render)
     add_dependencies(${name} atmosphere-render)
   endif()
-  if(name STREQUAL "test_cli_demo" AND TARGET atmosphere-demo)
+  if(name MATCHES "^test_cli_(demo|output)$" AND TARGET atmosphere-demo)
     add_dependencies(${name} atmosphere-demo)
+  endif()
+  if(name STREQUAL "test_cli_output" AND TARGET atmosphere-compare)
+    add_dependencies(${name} atmosphere-compare)
   endif()
   atmosphere_warnings(${name})
   set(labels "cpu")

@@ -2,12 +2,16 @@
 // derived precision, PNGs read back as written, the display encoding (tone map +
 // sRGB curve) of known values, read_image's dispatch, readers that reject damaged
 // files naming them, and atomic writes that never leave a half-written file or a
-// temporary behind.
+// temporary behind, write through symbolic links, keep a file's permissions and
+// refuse read-only files, directories and special files.
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -637,6 +641,163 @@ TEST(ImageIo, ReadImageDecodesPngToDisplayLinearValues) {
   const Result<Image> unknown = read_image(dir + "/b.jpg");
   ASSERT_FALSE(unknown.ok());
   EXPECT_NE(unknown.message().find(".exr"), std::string::npos) << unknown.message();
+}
+
+// The permission bits of `path` (not following a link).
+mode_t mode_of(const std::string& path) {
+  struct stat info {};
+  EXPECT_EQ(::lstat(path.c_str(), &info), 0) << path;
+  return info.st_mode & 07777;
+}
+
+std::vector<std::uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
+std::string text_of(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = file_bytes(path);
+  return {bytes.begin(), bytes.end()};
+}
+
+TEST(AtomicWrite, WritesThroughALinkToItsTargetAndKeepsTheLink) {
+  const std::string dir = test_dir();
+  fs::create_directory(dir + "/elsewhere");
+  write_bytes(dir + "/elsewhere/sky.png", "old");
+  fs::create_symlink("elsewhere/sky.png", dir + "/link.png");  // relative, as ln -s makes it
+  ASSERT_TRUE(write_file_atomically(dir + "/link.png", bytes_of("new")).ok());
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.png"));
+  EXPECT_EQ(fs::read_symlink(dir + "/link.png"), "elsewhere/sky.png");
+  EXPECT_EQ(text_of(dir + "/elsewhere/sky.png"), "new");
+  // No temporary file beside the link or beside the target.
+  EXPECT_EQ(entries(dir).size(), 2u);
+  EXPECT_EQ(entries(dir + "/elsewhere"), std::vector<std::string>{"sky.png"});
+
+  // The image writers go the same way.
+  ASSERT_TRUE(write_pfm(dir + "/link.png", test_image(3, 2)).ok());
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.png"));
+  const Result<Image> read = read_pfm(dir + "/elsewhere/sky.png");
+  ASSERT_TRUE(read.ok()) << read.message();
+  expect_same_rgb_bits(*read, test_image(3, 2));
+}
+
+TEST(AtomicWrite, FollowsAChainOfLinksAndCreatesADanglingLinksTarget) {
+  const std::string dir = test_dir();
+  fs::create_directory(dir + "/a");
+  fs::create_directory(dir + "/b");
+  write_bytes(dir + "/b/final.json", "{}");
+  // first -> a/second (relative to dir) -> ../b/final.json (relative to a/), and one absolute.
+  fs::create_symlink("../b/final.json", dir + "/a/second");
+  fs::create_symlink("a/second", dir + "/first");
+  fs::create_symlink(dir + "/first", dir + "/absolute");
+  ASSERT_TRUE(write_file_atomically(dir + "/absolute", bytes_of("chained")).ok());
+  EXPECT_EQ(text_of(dir + "/b/final.json"), "chained");
+  for (const std::string link : {"/absolute", "/first", "/a/second"}) {
+    EXPECT_TRUE(fs::is_symlink(dir + link)) << link;
+  }
+  EXPECT_EQ(entries(dir + "/b"), std::vector<std::string>{"final.json"});
+
+  // A dangling link: its target is created, the link kept.
+  fs::create_symlink("b/new.png", dir + "/dangling");
+  ASSERT_TRUE(write_file_atomically(dir + "/dangling", bytes_of("created")).ok());
+  EXPECT_TRUE(fs::is_symlink(dir + "/dangling"));
+  EXPECT_EQ(text_of(dir + "/b/new.png"), "created");
+
+  // A dangling link into a missing directory, and a loop: errors naming the path.
+  fs::create_symlink("no/such/dir/x.png", dir + "/nowhere");
+  const Status nowhere = write_file_atomically(dir + "/nowhere", bytes_of("x"));
+  ASSERT_FALSE(nowhere.ok());
+  EXPECT_NE(nowhere.message().find("nowhere"), std::string::npos) << nowhere.message();
+  EXPECT_NE(nowhere.message().find("does not exist"), std::string::npos) << nowhere.message();
+  fs::create_symlink("loop2", dir + "/loop1");
+  fs::create_symlink("loop1", dir + "/loop2");
+  const Status loop = write_file_atomically(dir + "/loop1", bytes_of("x"));
+  ASSERT_FALSE(loop.ok());
+  EXPECT_NE(loop.message().find("loop1"), std::string::npos) << loop.message();
+  EXPECT_TRUE(fs::is_symlink(dir + "/loop1"));
+  EXPECT_EQ(entries(dir).size(), 8u);  // a, b and six links: no temporary file
+}
+
+TEST(AtomicWrite, RefusesAReadOnlyFileAndLeavesItUntouched) {
+  const std::string dir = test_dir();
+  const std::string path = dir + "/kept.png";
+  write_bytes(path, "precious");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  const Status status = write_image(path, test_image(2, 2));
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find(path), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("read-only"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("chmod u+w"), std::string::npos) << status.message();
+  EXPECT_EQ(text_of(path), "precious");
+  EXPECT_EQ(mode_of(path), 0444u);
+  // Through a link too: the link's own mode (0777) does not count, its target's does.
+  fs::create_symlink("kept.png", dir + "/link.png");
+  const Status linked = write_image(dir + "/link.png", test_image(2, 2));
+  ASSERT_FALSE(linked.ok());
+  EXPECT_NE(linked.message().find("a link to"), std::string::npos) << linked.message();
+  EXPECT_EQ(text_of(path), "precious");
+  std::vector<std::string> names = entries(dir);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"kept.png", "link.png"}));
+}
+
+TEST(AtomicWrite, KeepsTheReplacedFilesPermissionBits) {
+  const std::string dir = test_dir();
+  const std::string path = dir + "/shared.pfm";
+  for (const mode_t mode : {0600u, 0640u, 0664u, 0755u}) {
+    write_bytes(path, "old");
+    ASSERT_EQ(::chmod(path.c_str(), mode), 0);
+    ASSERT_TRUE(write_pfm(path, test_image(2, 2)).ok());
+    EXPECT_EQ(mode_of(path), mode) << std::oct << mode;
+    EXPECT_TRUE(read_pfm(path).ok());
+  }
+  // A new file gets the umask's default: 0666 less the umask.
+  const mode_t umask_now = ::umask(022);
+  ASSERT_TRUE(write_pfm(dir + "/new.pfm", test_image(2, 2)).ok());
+  ::umask(umask_now);
+  EXPECT_EQ(mode_of(dir + "/new.pfm"), 0644u);
+  std::vector<std::string> names = entries(dir);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"new.pfm", "shared.pfm"}));
+}
+
+TEST(AtomicWrite, RefusesDirectoriesSpecialFilesAndStdout) {
+  const std::string dir = test_dir();
+  fs::create_directory(dir + "/folder.png");
+  const Status folder = write_file_atomically(dir + "/folder.png", bytes_of("x"));
+  ASSERT_FALSE(folder.ok());
+  EXPECT_NE(folder.message().find("is a directory"), std::string::npos) << folder.message();
+  EXPECT_TRUE(fs::is_empty(dir + "/folder.png"));
+
+  ASSERT_EQ(::mkfifo((dir + "/pipe.png").c_str(), 0644), 0);
+  const Status fifo = write_file_atomically(dir + "/pipe.png", bytes_of("x"));
+  ASSERT_FALSE(fifo.ok());
+  EXPECT_NE(fifo.message().find("is a FIFO"), std::string::npos) << fifo.message();
+  EXPECT_TRUE(fs::is_fifo(dir + "/pipe.png"));
+
+  const Status device = write_file_atomically("/dev/null", bytes_of("x"));
+  ASSERT_FALSE(device.ok());
+  EXPECT_NE(device.message().find("character device"), std::string::npos) << device.message();
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+
+  const Status dash = write_file_atomically("-", bytes_of("x"));
+  ASSERT_FALSE(dash.ok());
+  EXPECT_NE(dash.message().find("not stdout"), std::string::npos) << dash.message();
+  EXPECT_FALSE(fs::exists("-"));
+
+  std::vector<std::string> names = entries(dir);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"folder.png", "pipe.png"}));
+}
+
+TEST(AtomicWrite, AReadOnlyDirectoryIsAClearErrorWithNothingLeft) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may create files in a read-only directory";
+  const std::string dir = test_dir();
+  fs::create_directory(dir + "/locked");
+  fs::permissions(dir + "/locked", fs::perms::owner_read | fs::perms::owner_exec);
+  const Status status = write_file_atomically(dir + "/locked/sky.png", bytes_of("x"));
+  fs::permissions(dir + "/locked", fs::perms::owner_all);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("cannot create a file in the directory"), std::string::npos)
+      << status.message();
+  EXPECT_NE(status.message().find("Permission denied"), std::string::npos) << status.message();
+  EXPECT_TRUE(fs::is_empty(dir + "/locked"));
 }
 
 }  // namespace

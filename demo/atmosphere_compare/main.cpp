@@ -41,6 +41,7 @@
 #include "atmosphere/reference.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/units.h"
+#include "stdout_check.h"
 
 namespace {
 
@@ -55,9 +56,7 @@ bool parse_table(const std::string& text, int* w, int* h, int* samples) {
          *samples > 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"Compare the GPU sky with the reference integrator over a suite of views"};
   int fisheye_size = 64;
   std::string equirect_size = "128x64";
@@ -338,11 +337,15 @@ int main(int argc, char** argv) {
             std::snprintf(name, sizeof name, "%s/%s_%.0fm_sun%.0f_%s.png", error_images.c_str(),
                           model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude,
                           elevation, variant_name.c_str());
-            (void)write_png(name, errors);
             // The two images themselves, linear, for a closer look.
-            std::string stem(name, std::strlen(name) - 4);
-            (void)write_pfm(stem + "_gpu.pfm", *gpu);
-            (void)write_pfm(stem + "_reference.pfm", ref);
+            const std::string stem(name, std::strlen(name) - 4);
+            for (const Status& s : {write_png(name, errors), write_pfm(stem + "_gpu.pfm", *gpu),
+                                    write_pfm(stem + "_reference.pfm", ref)}) {
+              if (!s) {
+                std::fprintf(stderr, "atmosphere-compare: %s\n", s.message().c_str());
+                return 1;
+              }
+            }
           }
           std::printf("%-9s %9.0f %6.1f %-24s %8.3f%% %8.3f%% %8.2f%% %8.3f %8.3f %8.3f",
                       model == CameraModel::kFisheye ? "fisheye" : "equirect", altitude, elevation,
@@ -357,7 +360,7 @@ int main(int argc, char** argv) {
           w.de_mean = std::max(w.de_mean, d.mean_delta_e2000);
           w.de_p99 = std::max(w.de_p99, d.p99_delta_e2000);
         }
-        std::fflush(stdout);
+        atmosphere_render::flush_c_stdout();
       }
     }
   }
@@ -369,4 +372,11 @@ int main(int argc, char** argv) {
   std::printf("total %.1f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  atmosphere_render::watch_stdout();
+  return atmosphere_render::exit_checking_stdout("atmosphere-compare", run(argc, argv));
 }

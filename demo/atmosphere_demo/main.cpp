@@ -12,6 +12,7 @@
 #include "cli_common.h"
 #include "demo_app.h"
 #include "demo_settings.h"
+#include "stdout_check.h"
 
 namespace {
 
@@ -24,9 +25,7 @@ int usage_error(const std::string& message) {
   return atmosphere_render::kExitUsage;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_main(int argc, char** argv) {
   DemoRun run;
   atmosphere_demo::DemoSettings& s = run.settings;
   atmosphere_render::AtmosphereChoice atmosphere;
@@ -146,4 +145,11 @@ int main(int argc, char** argv) {
     std::cerr << "atmosphere-demo: error: " << e.what() << "\n";
     return atmosphere_render::kExitFailure;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  atmosphere_render::watch_stdout();
+  return atmosphere_render::exit_checking_stdout("atmosphere-demo", run_main(argc, argv));
 }

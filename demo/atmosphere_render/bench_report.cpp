@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 
@@ -293,10 +295,9 @@ Status write_pareto_plot(const std::string& path, const BenchResult& result,
   }
   data.close();
 
-  const std::string directory =
-      fs::path(path).has_parent_path() ? fs::path(path).parent_path().string() : std::string(".");
-  const std::string temp = directory + "/." + fs::path(path).filename().string() + ".tmp-" +
-                           std::to_string(static_cast<long>(::getpid()));
+  // gnuplot writes into the private directory; the file then goes where it
+  // belongs through the one atomic writer (links, read-only files: image_io.h).
+  const std::string temp = (dir / "plot.png").string();
   std::ofstream script(dir / "plot.gp");
   script << "set terminal pngcairo size 1400,560 font 'sans,10'\n"
          << "set output " << gp_quote(temp) << "\n"
@@ -335,12 +336,11 @@ Status write_pareto_plot(const std::string& path, const BenchResult& result,
     fs::remove(temp, ec);
     return Error{"cannot write the plot '" + path + "': gnuplot failed (its messages are above)"};
   }
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return Error{"cannot write the plot '" + path + "': " + ec.message()};
-  }
-  return {};
+  std::ifstream png(temp, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(png)),
+                                        std::istreambuf_iterator<char>());
+  if (png.bad()) return Error{"cannot write the plot '" + path + "': cannot read gnuplot's output"};
+  return atmosphere::write_file_atomically(path, bytes);
 }
 
 }  // namespace atmosphere_render

@@ -1,12 +1,16 @@
 // atmosphere-render: renders and probes the atmosphere model from the command
-// line. Exit codes: 0 success, 1 failure at run time, 2 usage or parameter error.
+// line. Exit codes: 0 success, 1 failure at run time (an output, stdout included,
+// that cannot be written), 2 usage or parameter error, 3 images that differ.
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
 #include "commands.h"
+#include "stdout_check.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace atmosphere_render;
   CLI::App app{
       "atmosphere-render: physically based sky images, single-ray probes, the "
@@ -38,4 +42,11 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
   return kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  atmosphere_render::watch_stdout();
+  return atmosphere_render::exit_checking_stdout("atmosphere-render", run(argc, argv));
 }

@@ -162,8 +162,7 @@ int run_probe(CLI::App& app, ProbeArgs& args) {
     out["composited_srgb_linear"] = {point.srgb.r, point.srgb.g, point.srgb.b};
     if (gl_fog_on(*params)) out["fog_factor"] = point.fog_factor;
   }
-  std::cout << out.dump(2) << "\n";
-  if (!std::cout) return runtime_error(cmd, "cannot write to stdout");
+  std::cout << out.dump(2) << "\n";  // a failed write: main's exit_checking_stdout
   return kExitOk;
 }
 

@@ -38,9 +38,11 @@ class CliTest : public ::testing::Test {
   }
 
   // Runs the tool with `args` (a shell command line's arguments, quoted as needed),
-  // after `prefix` (e.g. "xvfb-run ... " or "env -u DISPLAY ").
-  CommandResult run_tool(const std::string& args, const std::string& prefix = "") {
-    return run_command(prefix + shell_quote(exe_) + " " + args, scratch_);
+  // after `prefix` (e.g. "xvfb-run ... " or "env -u DISPLAY "), with its stdout
+  // captured or redirected to `stdout_path` (run_command).
+  CommandResult run_tool(const std::string& args, const std::string& prefix = "",
+                         const std::string& stdout_path = "") {
+    return run_command(prefix + shell_quote(exe_) + " " + args, scratch_, stdout_path);
   }
   std::string out(const std::string& name) const { return dir_ + "/" + name; }
   // The names in the test's directory, sorted.

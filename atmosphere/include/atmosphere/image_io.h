@@ -7,7 +7,9 @@
 // Every write is atomic: the bytes go to a temporary file in the destination's
 // directory, which is then renamed over the destination. A failed write leaves
 // neither a half-written destination nor the temporary file behind, and an
-// existing destination is left untouched. Errors are values, never exceptions.
+// existing destination is left untouched. A destination that is a symbolic link
+// is written through to the file it points to (see write_file_atomically).
+// Errors are values, never exceptions.
 #pragma once
 
 #include <cstdint>
@@ -124,7 +126,13 @@ bool has_image_file_extension(const std::string& path);
 Status write_image(const std::string& path, const Image& image, double exposure = kDefaultExposure);
 
 // Writes `bytes` to `path` atomically (temporary file in the same directory, then
-// rename), as every function above does.
+// rename), as every function above does. Where `path` is a symbolic link (or a
+// chain of them), the file at its end is replaced, atomically beside it, and the
+// link stays a link; a dangling link creates the file it names. An existing file
+// keeps its permission bits. Refused, with the file left as it is and an error
+// saying why: an existing file without write permission (make it writable or
+// remove it), a directory, a FIFO, a device or a socket (/dev/stdout included),
+// and "-" (outputs are files; "./-" names a file called "-").
 Status write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
 }  // namespace atmosphere

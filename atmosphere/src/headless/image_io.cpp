@@ -2,15 +2,10 @@
 // they cannot clash with another copy of stb in a program), PFM by hand, and the
 // dispatch by extension. OpenEXR is in image_io_exr.cpp, Radiance RGBE in
 // image_io_hdr.cpp (whose encoder is stb's, reached through encode_rgbe_file
-// below). Every write goes through write_file_atomically().
+// below). Every write goes through write_file_atomically() (atomic_file_write.cpp).
 #include "atmosphere/image_io.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -108,15 +103,6 @@ using image_io_detail::check_image;
 using image_io_detail::kMaxSide;
 using image_io_detail::read_whole_file;
 
-std::string errno_text(int error) { return std::strerror(error); }
-
-std::string directory_of(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
 std::string base_name_of(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -179,60 +165,6 @@ bool has_image_file_extension(const std::string& path) {
   const std::string ext = lower_extension(path);
   const auto& known = image_file_extensions();
   return std::find(known.begin(), known.end(), ext) != known.end();
-}
-
-Status write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  if (path.empty()) return Error{"cannot write a file with an empty name"};
-  const std::string directory = directory_of(path);
-  const std::string stem = directory + "/." + base_name_of(path) + ".tmp-" +
-                           std::to_string(static_cast<long>(::getpid())) + "-";
-  static std::atomic<unsigned> counter{0};
-
-  std::string temp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    temp = stem + std::to_string(counter.fetch_add(1));
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) {
-    const int error = errno;
-    struct stat info {};
-    std::string why = errno_text(error);
-    if (::stat(directory.c_str(), &info) != 0) {
-      why = "the directory '" + directory + "' does not exist";
-    } else if (!S_ISDIR(info.st_mode)) {
-      why = "'" + directory + "' is not a directory";
-    }
-    return Error{"cannot write '" + path + "': " + why};
-  }
-
-  auto fail = [&](const std::string& what, int error) -> Status {
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return Error{"cannot write '" + path + "': " + what + ": " + errno_text(error)};
-  };
-  size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return fail("write failed", errno);
-    }
-    written += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) return fail("fsync failed", errno);
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    return Error{"cannot write '" + path + "': close failed: " + errno_text(error)};
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    return Error{"cannot write '" + path + "': " + errno_text(error)};
-  }
-  return Status::ok_status();
 }
 
 Srgb8Image encode_srgb8(const Image& image, double exposure, int channels) {
