@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <sstream>
 #include <string>
@@ -19,6 +20,7 @@
 #include "atmosphere/camera.h"
 #include "atmosphere/image_compare.h"
 #include "atmosphere/image_io.h"
+#include "atmosphere/params.h"
 #include "atmosphere/quality_presets.h"
 #include "atmosphere/units.h"
 #include "demo_scene.h"
@@ -482,6 +484,77 @@ TEST_F(CliRender, FogParamsReplacesTheParametersFog) {
              kFast + " -o " + shell_quote(out("sky.png")));
   EXPECT_EQ(note.exit_code, 0) << note.err;
   EXPECT_NE(note.err.find("note: --fog-params"), std::string::npos) << note.err;
+}
+
+// Parameter files that passed validation and rendered NaN with exit 0 (issue 11):
+// each is a usage error now, named in the message, and no image is written.
+// Inside the envelope's edges at once (the densest media on the largest planet,
+// g 0.99, the brightest and smallest sun), the GPU renders every pixel finite.
+TEST_F(CliRender, NonFiniteParameterFilesExitWith2AndEnvelopeEdgesRenderFinite) {
+  using atmosphere::AtmosphereParams;
+  using atmosphere::SpectrumSpec;
+  const auto write = [&](const std::string& name,
+                         const std::function<void(AtmosphereParams&)>& edit) {
+    AtmosphereParams p = atmosphere::earth_preset();
+    edit(p);
+    const std::string path = out(name + ".json");
+    std::ofstream(path) << atmosphere::params_to_json(p);
+    return path;
+  };
+  struct Case {
+    std::string name;
+    std::function<void(AtmosphereParams&)> edit;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"irradiance",
+       [](AtmosphereParams& p) { p.solar_irradiance = SpectrumSpec::constant(1e308); },
+       "solar_irradiance = 1e+308: out of range; valid range: [0, 1e6] W m^-2 nm^-1"},
+      {"ozone", [](AtmosphereParams& p) { p.ozone->absorption_per_m.values[20] = 1e308; },
+       "ozone.absorption_per_m.value[20] = 1e+308"},
+      {"rayleigh",
+       [](AtmosphereParams& p) {
+         p.rayleigh->scattering_per_m = SpectrumSpec::power_law(1e-6, 1.0, -200.0);
+       },
+       "rayleigh.scattering_per_m.angstrom_exponent = -200"},
+      {"rayleigh_zero",
+       [](AtmosphereParams& p) {
+         p.rayleigh->scattering_per_m = SpectrumSpec::power_law(0.0, 1.0, -200.0);
+       },
+       "rayleigh.scattering_per_m.angstrom_exponent = -200"},
+      {"sun", [](AtmosphereParams& p) { p.sun_angular_radius_rad = 1e-30; },
+       "sun_angular_radius_rad = 1e-30"},
+  };
+  for (const Case& c : cases) {
+    const std::string params = write(c.name, c.edit);
+    const CommandResult r = render("--backend gpu --size 16x16 --params " + shell_quote(params) +
+                                   " -o " + shell_quote(out(c.name + ".pfm")));
+    EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out(c.name + ".pfm"))) << c.name;
+  }
+
+  const std::string edges = write("edges", [](AtmosphereParams& p) {
+    p.bottom_radius_m = 1e8;
+    p.top_radius_m = 1.1e8;
+    p.rayleigh->scattering_per_m = p.rayleigh->scattering_per_m.scaled(1e3);
+    p.mie->scattering_per_m = p.mie->scattering_per_m.scaled(1e3);
+    p.mie->extinction_per_m = p.mie->extinction_per_m.scaled(1e3);
+    p.ozone->absorption_per_m = p.ozone->absorption_per_m.scaled(1e3);
+    p.mie->g = 0.99;
+    p.solar_irradiance = SpectrumSpec::constant(1e6);
+    p.sun_angular_radius_rad = 1e-5;
+  });
+  for (const std::string& view :
+       {"--sun-elevation 0 --altitude 0", "--sun-elevation 90 --altitude 1e9"}) {
+    const atmosphere::Image image = render_pfm(
+        "--backend gpu --size 16x16 --params " + shell_quote(edges) + " " + view, "edges");
+    ASSERT_GT(image.pixels.size(), 0u) << view;
+    for (const glm::vec4& p : image.pixels) {
+      ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b))
+          << view << ": " << p.r << ", " << p.g << ", " << p.b;
+    }
+  }
 }
 
 }  // namespace

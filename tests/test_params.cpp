@@ -193,21 +193,27 @@ TEST(Params, EarthRayleighOnlyHasNoAerosolsOrOzone) {
 TEST(Validate, Radii) {
   AtmosphereParams p = earth_preset();
   p.bottom_radius_m = kNaN;
-  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = nan", "not a finite number", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = nan", "not a finite number", "[1000, 1e8] m"}));
   p.bottom_radius_m = kInf;
-  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = inf", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = inf", "[1000, 1e8] m"}));
   p.bottom_radius_m = 0.0;
-  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = 0", "out of range", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = 0", "out of range", "[1000, 1e8] m"}));
   p.bottom_radius_m = -5.0;
-  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = -5", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"bottom_radius_m = -5", "[1000, 1e8] m"}));
 
   p = earth_preset();
   p.top_radius_m = 6000e3;
-  EXPECT_TRUE(HasProblem(p, {"top_radius_m = 6000000", "(bottom_radius_m = 6360000, inf) m"}));
+  EXPECT_TRUE(
+      HasProblem(p, {"top_radius_m = 6000000",
+                     "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
   p.top_radius_m = p.bottom_radius_m;
-  EXPECT_TRUE(HasProblem(p, {"top_radius_m = 6360000", "(bottom_radius_m = 6360000, inf) m"}));
+  EXPECT_TRUE(
+      HasProblem(p, {"top_radius_m = 6360000",
+                     "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
   p.top_radius_m = kNaN;
-  EXPECT_TRUE(HasProblem(p, {"top_radius_m = nan", "(bottom_radius_m = 6360000, inf) m"}));
+  EXPECT_TRUE(
+      HasProblem(p, {"top_radius_m = nan",
+                     "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
   p.top_radius_m = kInf;
   EXPECT_TRUE(HasProblem(p, {"top_radius_m = inf", "not a finite number"}));
 }
@@ -215,20 +221,20 @@ TEST(Validate, Radii) {
 TEST(Validate, NegativeOrNonFiniteCoefficients) {
   AtmosphereParams p = earth_preset();
   p.rayleigh->scattering_per_m = SpectrumSpec::constant(-1e-6);
-  EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m = -1e-06", "[0, inf) m^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m = -1e-06", "[0, 1e7] m^-1"}));
   p.rayleigh->scattering_per_m = SpectrumSpec::constant(kNaN);
-  EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m = nan", "[0, inf) m^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m = nan", "[0, 1e7] m^-1"}));
 
   p = earth_preset();
   p.mie->extinction_per_m = SpectrumSpec::constant(-2.0);
-  EXPECT_TRUE(HasProblem(p, {"mie.extinction_per_m = -2", "[0, inf) m^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"mie.extinction_per_m = -2", "[0, 1e7] m^-1"}));
   p = earth_preset();
   p.mie->scattering_per_m = SpectrumSpec::constant(-kInf);
   EXPECT_TRUE(HasProblem(p, {"mie.scattering_per_m = -inf", "not a finite number"}));
 
   p = earth_preset();
   p.ozone->absorption_per_m.values[3] = -1.0;
-  EXPECT_TRUE(HasProblem(p, {"ozone.absorption_per_m.value[3] = -1", "[0, inf) m^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"ozone.absorption_per_m.value[3] = -1", "[0, 1e7] m^-1"}));
   p.ozone->absorption_per_m.values[3] = kNaN;
   EXPECT_TRUE(HasProblem(p, {"ozone.absorption_per_m.value[3] = nan", "not a finite number"}));
 }
@@ -236,7 +242,7 @@ TEST(Validate, NegativeOrNonFiniteCoefficients) {
 TEST(Validate, PowerLaws) {
   AtmosphereParams p = earth_preset();
   p.rayleigh->scattering_per_m = SpectrumSpec::power_law(-1e-6, 1000.0, 4.0);
-  EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m.value = -1e-06", "[0, inf) m^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m.value = -1e-06", "[0, 1e7] m^-1"}));
   p.rayleigh->scattering_per_m = SpectrumSpec::power_law(1e-6, 0.0, 4.0);
   EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m.at_nm = 0", "(0, inf) nm"}));
   p.rayleigh->scattering_per_m = SpectrumSpec::power_law(1e-6, -550.0, 4.0);
@@ -282,16 +288,18 @@ TEST(Validate, MieScatteringAboveExtinction) {
 
 TEST(Validate, PhaseFunction) {
   AtmosphereParams p = earth_preset();
-  for (double g : {1.0, -1.0, 1.5, -2.0}) {
+  for (double g : {1.0, -1.0, 1.5, -2.0, 0.991, -0.991}) {
     p.mie->g = g;
     std::ostringstream value;
     value << "mie.phase.g = " << g;
-    EXPECT_TRUE(HasProblem(p, {value.str(), "out of range", "(-1, 1)"}));
+    EXPECT_TRUE(HasProblem(p, {value.str(), "out of range", "[-0.99, 0.99]"}));
   }
   p.mie->g = kNaN;
-  EXPECT_TRUE(HasProblem(p, {"mie.phase.g = nan", "(-1, 1)"}));
-  p.mie->g = 0.999;
-  EXPECT_TRUE(validate(p).ok());
+  EXPECT_TRUE(HasProblem(p, {"mie.phase.g = nan", "[-0.99, 0.99]"}));
+  for (double g : {0.99, -0.99}) {  // the envelope's edges (envelope.h)
+    p.mie->g = g;
+    EXPECT_TRUE(validate(p).ok()) << validate(p).message();
+  }
   p.mie->g = -0.5;
   p.mie->phase_model = MiePhaseModel::kCornetteShanks;
   EXPECT_TRUE(validate(p).ok());
@@ -302,20 +310,20 @@ TEST(Validate, PhaseFunction) {
 TEST(Validate, Profiles) {
   AtmosphereParams p = earth_preset();
   p.rayleigh->density.scale_height_m = 0.0;
-  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = 0", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = 0", "[0.001, 1e10] m"}));
   p.rayleigh->density.scale_height_m = -8000.0;
-  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = -8000", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = -8000", "[0.001, 1e10] m"}));
   p.rayleigh->density.scale_height_m = kNaN;
-  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = nan", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = nan", "[0.001, 1e10] m"}));
 
   p = earth_preset();
   p.ozone->density.half_width_m = 0.0;
-  EXPECT_TRUE(HasProblem(p, {"ozone.density.half_width_m = 0", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"ozone.density.half_width_m = 0", "[0.001, 1e10] m"}));
   p.ozone->density.half_width_m = -1.0;
-  EXPECT_TRUE(HasProblem(p, {"ozone.density.half_width_m = -1", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"ozone.density.half_width_m = -1", "[0.001, 1e10] m"}));
   p = earth_preset();
   p.ozone->density.center_m = kInf;
-  EXPECT_TRUE(HasProblem(p, {"ozone.density.center_m = inf", "any finite number, m"}));
+  EXPECT_TRUE(HasProblem(p, {"ozone.density.center_m = inf", "[-1e10, 1e10] m"}));
 
   // Fields a profile type does not use are not checked.
   p = earth_preset();
@@ -325,7 +333,7 @@ TEST(Validate, Profiles) {
   p.mie->density = DensityProfile::tent(1000.0, 500.0);
   EXPECT_TRUE(validate(p).ok()) << validate(p).message();
   p.mie->density.half_width_m = 0.0;
-  EXPECT_TRUE(HasProblem(p, {"mie.density.half_width_m = 0", "(0, inf) m"}));
+  EXPECT_TRUE(HasProblem(p, {"mie.density.half_width_m = 0", "[0.001, 1e10] m"}));
 
   p = earth_preset();
   p.mie->density.type = static_cast<DensityProfile::Type>(9);
@@ -376,21 +384,22 @@ TEST(Validate, GroundAlbedo) {
 TEST(Validate, SolarIrradiance) {
   AtmosphereParams p = earth_preset();
   p.solar_irradiance.values[0] = -1.0;
-  EXPECT_TRUE(HasProblem(p, {"solar_irradiance.value[0] = -1", "[0, inf) W m^-2 nm^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"solar_irradiance.value[0] = -1", "[0, 1e6] W m^-2 nm^-1"}));
   p.solar_irradiance = SpectrumSpec::constant(kInf);
-  EXPECT_TRUE(HasProblem(p, {"solar_irradiance = inf", "[0, inf) W m^-2 nm^-1"}));
+  EXPECT_TRUE(HasProblem(p, {"solar_irradiance = inf", "[0, 1e6] W m^-2 nm^-1"}));
   p.solar_irradiance = SpectrumSpec::constant(1.8);
   EXPECT_TRUE(validate(p).ok());
 }
 
 TEST(Validate, SunAngularRadius) {
   AtmosphereParams p = earth_preset();
-  for (double r : {0.0, -0.1, kPi / 2.0, 2.0}) {
+  for (double r : {0.0, -0.1, 0.99e-5, kPi / 2.0, 2.0}) {
     p.sun_angular_radius_rad = r;
-    EXPECT_TRUE(HasProblem(p, {"sun_angular_radius_rad = ", "out of range", "(0, pi/2) rad"})) << r;
+    EXPECT_TRUE(HasProblem(p, {"sun_angular_radius_rad = ", "out of range", "[1e-5, pi/2) rad"}))
+        << r;
   }
   p.sun_angular_radius_rad = kNaN;
-  EXPECT_TRUE(HasProblem(p, {"sun_angular_radius_rad = nan", "(0, pi/2) rad"}));
+  EXPECT_TRUE(HasProblem(p, {"sun_angular_radius_rad = nan", "[1e-5, pi/2) rad"}));
   p.sun_angular_radius_rad = 1.5;
   EXPECT_TRUE(validate(p).ok());
 }
@@ -526,18 +535,18 @@ TEST(ValidateFog, Mode) {
 TEST(ValidateFog, LinearEnds) {
   FogParams f = linear_fog();
   f.start_m = kNaN;
-  EXPECT_TRUE(HasOnlyProblem(
-      f, "fog.start_m = nan: not a finite number; valid range: any finite number, m"));
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.start_m = nan: not a finite number; valid range: [-1e10, 1e10] m"));
   f = linear_fog();
   f.end_m = -kInf;
-  EXPECT_TRUE(HasOnlyProblem(
-      f, "fog.end_m = -inf: not a finite number; valid range: any finite number, m"));
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.end_m = -inf: not a finite number; valid range: [-1e10, 1e10] m"));
   f = linear_fog();
   f.end_m = f.start_m;
   EXPECT_TRUE(HasOnlyProblem(
       f,
       "fog.end_m = 50: equal to fog.start_m (a division by zero in the GL formula f = (end - c) / "
-      "(end - start)); valid range: any finite number other than fog.start_m = 50, m"));
+      "(end - start)); valid range: [-1e10, 1e10] m, other than fog.start_m = 50 as a float"));
   // Fog that thins with distance (end < start) and negative distances are what GL
   // allows.
   f.start_m = 100.0;
@@ -550,10 +559,10 @@ TEST(ValidateFog, ExpDensity) {
     FogParams f = exp_fog(mode);
     f.density_per_m = -1e-3;
     EXPECT_TRUE(
-        HasOnlyProblem(f, "fog.density_per_m = -0.001: out of range; valid range: [0, inf) m^-1"));
+        HasOnlyProblem(f, "fog.density_per_m = -0.001: out of range; valid range: [0, 1e6] m^-1"));
     f.density_per_m = kInf;
     EXPECT_TRUE(HasOnlyProblem(
-        f, "fog.density_per_m = inf: not a finite number; valid range: [0, inf) m^-1"));
+        f, "fog.density_per_m = inf: not a finite number; valid range: [0, 1e6] m^-1"));
     f.density_per_m = 0.0;  // no fog: f = 1
     EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
   }
@@ -564,12 +573,12 @@ TEST(ValidateFog, Colour) {
     FogParams f = fog;
     f.colour.g = -0.5;
     EXPECT_TRUE(HasOnlyProblem(
-        f, "fog.colour[1] = -0.5: out of range; valid range: [0, inf) cd m^-2 (linear sRGB)"));
+        f, "fog.colour[1] = -0.5: out of range; valid range: [0, 1e12] cd m^-2 (linear sRGB)"));
     f = fog;
     f.colour.b = kNaN;
     EXPECT_TRUE(HasOnlyProblem(
         f,
-        "fog.colour[2] = nan: not a finite number; valid range: [0, inf) cd m^-2 (linear sRGB)"));
+        "fog.colour[2] = nan: not a finite number; valid range: [0, 1e12] cd m^-2 (linear sRGB)"));
     f = fog;
     f.colour = glm::dvec3(0.0);  // black fog
     EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
@@ -589,10 +598,10 @@ TEST(ValidateFog, MediumExtinction) {
   FogParams f = medium_fog();
   f.extinction_per_m = SpectrumSpec::constant(-2e-3);
   EXPECT_TRUE(
-      HasOnlyProblem(f, "fog.extinction_per_m = -0.002: out of range; valid range: [0, inf) m^-1"));
+      HasOnlyProblem(f, "fog.extinction_per_m = -0.002: out of range; valid range: [0, 1e7] m^-1"));
   f.extinction_per_m = SpectrumSpec::table({400.0, 700.0}, {1e-3, kNaN});
   EXPECT_TRUE(HasOnlyProblem(
-      f, "fog.extinction_per_m.value[1] = nan: not a finite number; valid range: [0, inf) m^-1"));
+      f, "fog.extinction_per_m.value[1] = nan: not a finite number; valid range: [0, 1e7] m^-1"));
   f.extinction_per_m = SpectrumSpec::constant(0.0);  // a fog that is not there
   EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
 }
@@ -617,12 +626,15 @@ TEST(ValidateFog, MediumAlbedo) {
 TEST(ValidateFog, MediumPhase) {
   FogParams f = medium_fog();
   f.g = 1.0;
-  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = 1: out of range; valid range: (-1, 1)"));
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = 1: out of range; valid range: [-0.99, 0.99]"));
   f.g = -1.0;
-  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = -1: out of range; valid range: (-1, 1)"));
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = -1: out of range; valid range: [-0.99, 0.99]"));
   f.g = kNaN;
-  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = nan: not a finite number; valid range: (-1, 1)"));
-  f.g = -0.999;
+  EXPECT_TRUE(
+      HasOnlyProblem(f, "fog.phase.g = nan: not a finite number; valid range: [-0.99, 0.99]"));
+  f.g = 0.995;
+  EXPECT_TRUE(HasOnlyProblem(f, "fog.phase.g = 0.995: out of range; valid range: [-0.99, 0.99]"));
+  f.g = -0.99;
   EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
 }
 
@@ -633,11 +645,11 @@ TEST(ValidateFog, MediumDensity) {
                              "fog.density.type = tent: tent profiles are not supported for fog; "
                              "valid: constant, exponential"));
   f.density = DensityProfile::exponential(0.0);
-  EXPECT_TRUE(
-      HasOnlyProblem(f, "fog.density.scale_height_m = 0: out of range; valid range: (0, inf) m"));
+  EXPECT_TRUE(HasOnlyProblem(
+      f, "fog.density.scale_height_m = 0: out of range; valid range: [0.001, 1e10] m"));
   f.density = DensityProfile::exponential(kNaN);
   EXPECT_TRUE(HasOnlyProblem(
-      f, "fog.density.scale_height_m = nan: not a finite number; valid range: (0, inf) m"));
+      f, "fog.density.scale_height_m = nan: not a finite number; valid range: [0.001, 1e10] m"));
   f.density.type = static_cast<DensityProfile::Type>(9);
   EXPECT_TRUE(HasOnlyProblem(f,
                              "fog.density.type = 9: unknown profile type; valid: constant, "
@@ -651,7 +663,7 @@ TEST(ValidateFog, MediumAmbientRadiance) {
   FogParams f = medium_fog();
   f.ambient_radiance = SpectrumSpec::constant(-0.01);
   EXPECT_TRUE(HasOnlyProblem(
-      f, "fog.ambient_radiance = -0.01: out of range; valid range: [0, inf) W m^-2 sr^-1 nm^-1"));
+      f, "fog.ambient_radiance = -0.01: out of range; valid range: [0, 1e6] W m^-2 sr^-1 nm^-1"));
   f.ambient_radiance = SpectrumSpec::power_law(0.02, 0.0, 4.0);
   EXPECT_TRUE(
       HasOnlyProblem(f, "fog.ambient_radiance.at_nm = 0: out of range; valid range: (0, inf) nm"));
@@ -663,10 +675,10 @@ TEST(ValidateFog, MediumStartDistance) {
   FogParams f = medium_fog();
   f.start_distance_m = -1.0;
   EXPECT_TRUE(
-      HasOnlyProblem(f, "fog.start_distance_m = -1: out of range; valid range: [0, inf) m"));
+      HasOnlyProblem(f, "fog.start_distance_m = -1: out of range; valid range: [0, 1e10] m"));
   f.start_distance_m = kInf;
   EXPECT_TRUE(HasOnlyProblem(
-      f, "fog.start_distance_m = inf: not a finite number; valid range: [0, inf) m"));
+      f, "fog.start_distance_m = inf: not a finite number; valid range: [0, 1e10] m"));
   f.start_distance_m = 0.0;
   EXPECT_TRUE(validate(with_fog(f)).ok()) << validate(with_fog(f)).message();
 }
@@ -698,15 +710,97 @@ TEST(ValidateFog, CollectsEveryProblemOnePerLineWithTheAtmospheres) {
   ASSERT_FALSE(status.ok());
   EXPECT_EQ(lines_of(status.message()),
             (std::vector<std::string>{
-                "mie.phase.g = 2: out of range; valid range: (-1, 1)",
-                "fog.extinction_per_m = -1: out of range; valid range: [0, inf) m^-1",
+                "mie.phase.g = 2: out of range; valid range: [-0.99, 0.99]",
+                "fog.extinction_per_m = -1: out of range; valid range: [0, 1e7] m^-1",
                 "fog.albedo = 2: out of range; valid range: [0, 1]",
-                "fog.phase.g = 1: out of range; valid range: (-1, 1)",
+                "fog.phase.g = 1: out of range; valid range: [-0.99, 0.99]",
                 "fog.density.type = tent: tent profiles are not supported for fog; valid: "
                 "constant, exponential",
-                "fog.start_distance_m = -1: out of range; valid range: [0, inf) m",
+                "fog.start_distance_m = -1: out of range; valid range: [0, 1e10] m",
                 "fog.max_opacity = 2: out of range; valid range: [0, 1]",
             }));
+}
+
+// --- Values that passed validation and gave non-finite results (issue 11) -----
+// Each is rejected now, by a line that names the field, the value and the limit.
+
+TEST(ValidateFinite, HugeSolarIrradiance) {
+  AtmosphereParams p = earth_preset();
+  p.solar_irradiance = SpectrumSpec::constant(1e308);
+  EXPECT_TRUE(HasProblem(p, {"solar_irradiance = 1e+308: out of range; valid range: [0, 1e6] W "
+                             "m^-2 nm^-1"}));
+}
+
+TEST(ValidateFinite, HugeOzoneTableEntry) {
+  AtmosphereParams p = earth_preset();
+  p.ozone->absorption_per_m.values[20] = 1e308;
+  EXPECT_TRUE(HasProblem(
+      p, {"ozone.absorption_per_m.value[20] = 1e+308: out of range; valid range: [0, 1e7] m^-1"}));
+}
+
+// (lambda / 1 nm)^200 overflows a double above ~35 nm: with a value of 1e-6 the
+// coefficient is infinite, with 0 it is 0 x inf = NaN.
+TEST(ValidateFinite, PowerLawWhoseFactorOverflows) {
+  for (double value : {1e-6, 0.0}) {
+    AtmosphereParams p = earth_preset();
+    p.rayleigh->scattering_per_m = SpectrumSpec::power_law(value, 1.0, -200.0);
+    EXPECT_TRUE(HasProblem(p, {"rayleigh.scattering_per_m.angstrom_exponent = -200",
+                               "(360 nm / at_nm = 1 nm)^-angstrom_exponent = inf overflows",
+                               "finite at every wavelength in 360-830 nm"}))
+        << "value " << value;
+    EXPECT_EQ(problem_count(p), 1u) << validate(p).message();
+  }
+  // A steep but finite power law is a coefficient like any other.
+  AtmosphereParams p = earth_preset();
+  p.rayleigh->scattering_per_m = SpectrumSpec::power_law(1e-5, 550.0, 45.0);  // 1.9e3 at 360
+  EXPECT_TRUE(
+      HasProblem(p, {"rayleigh.scattering_per_m = ", "at 360 nm", "an optical depth of up"}));
+  p.rayleigh->scattering_per_m = SpectrumSpec::power_law(1e-5, 550.0, 20.0);  // 0.05 at 360
+  EXPECT_TRUE(validate(p).ok()) << validate(p).message();
+}
+
+// The sun disk's radiance is the irradiance over 2 pi (1 - cos a), 0 in double
+// below ~1e-8 rad (the GPU rendered NaN at 1e-30).
+TEST(ValidateFinite, TinySun) {
+  AtmosphereParams p = earth_preset();
+  p.sun_angular_radius_rad = 1e-30;
+  EXPECT_TRUE(HasProblem(
+      p, {"sun_angular_radius_rad = 1e-30: out of range; valid range: [1e-5, pi/2) rad"}));
+}
+
+// A tent's half width and an exponential's scale height that a float holds as 0
+// (0 / 0 at the tent's centre).
+TEST(ValidateFinite, ProfileLengthsAFloatCannotHold) {
+  AtmosphereParams p = earth_preset();
+  p.ozone->density.half_width_m = 1e-300;
+  EXPECT_TRUE(HasProblem(p, {"ozone.density.half_width_m = 1e-300", "[0.001, 1e10] m"}));
+  p = earth_preset();
+  p.rayleigh->density.scale_height_m = 1e300;
+  EXPECT_TRUE(HasProblem(p, {"rayleigh.density.scale_height_m = 1e+300", "[0.001, 1e10] m"}));
+}
+
+TEST(ValidateFinite, AtmosphereThinnerThanTheFloatRadiiResolve) {
+  AtmosphereParams p = earth_preset();
+  p.bottom_radius_m = 1e8;
+  p.top_radius_m = 1e8 + 1.0;
+  EXPECT_TRUE(HasProblem(p, {"top_radius_m = 100000001: an atmosphere 1 m thick is 0 m thick in "
+                             "single precision",
+                             "a float's spacing at bottom_radius_m = 100000000 is 8 m",
+                             "at least 24 m on this planet"}));
+  // On Earth's radius the spacing is 0.5 m: a 1 m atmosphere is exact.
+  p.bottom_radius_m = 6360e3;
+  p.top_radius_m = 6360e3 + 1.0;
+  EXPECT_TRUE(validate(p).ok()) << validate(p).message();
+}
+
+TEST(ValidateFinite, MaxDensityOfEachProfile) {
+  EXPECT_EQ(max_density(DensityProfile::exponential(8000.0), 60e3), 1.0);
+  EXPECT_EQ(max_density(DensityProfile::constant(), 60e3), 1.0);
+  EXPECT_EQ(max_density(DensityProfile::tent(25e3, 15e3), 60e3), 1.0);
+  EXPECT_EQ(max_density(DensityProfile::tent(25e3, 15e3), 20e3), 1.0 - 5e3 / 15e3);
+  EXPECT_EQ(max_density(DensityProfile::tent(-10.0, 5.0), 60e3), 0.0);
+  // A negative scale height grows toward the top (validate() rejects it).
+  EXPECT_NEAR(max_density(DensityProfile::exponential(-1000.0), 2000.0), std::exp(2.0), 1e-12);
 }
 
 }  // namespace

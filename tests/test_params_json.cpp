@@ -332,15 +332,17 @@ TEST(ParamsJsonErrors, MalformedJsonReportsLineAndColumn) {
 TEST(ParamsJsonErrors, ValuesAreValidatedAfterParsing) {
   EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 1e-6, "extinction_per_m": 2e-6,
       "density": {"type": "constant"}, "phase": {"g": 1.5}})"),
-                        {"mie.phase.g = 1.5", "(-1, 1)"}));
+                        {"mie.phase.g = 1.5", "[-0.99, 0.99]"}));
   EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [400, 500], "value": [0.1]})"),
                         {"ground_albedo: nm has 2 entries but value has 1"}));
   EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [], "value": []})"),
                         {"ground_albedo: empty table"}));
   EXPECT_TRUE(FailsWith(Doc(R"("ground_albedo": {"nm": [500, 400], "value": [0.1, 0.2]})"),
                         {"ground_albedo.nm[1] = 400", "unsorted"}));
-  EXPECT_TRUE(FailsWith(R"({"bottom_radius_m": 6360000, "top_radius_m": 6000000})",
-                        {"top_radius_m = 6000000", "(bottom_radius_m = 6360000, inf) m"}));
+  EXPECT_TRUE(
+      FailsWith(R"({"bottom_radius_m": 6360000, "top_radius_m": 6000000})",
+                {"top_radius_m = 6000000",
+                 "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
   EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 3e-6, "extinction_per_m": 2e-6,
       "density": {"type": "constant"}, "phase": {"g": 0.8}})"),
                         {"mie.scattering_per_m = 3e-06", "mie.extinction_per_m = 2e-06"}));
@@ -629,13 +631,13 @@ TEST(FogJsonErrors, ValuesAreValidatedAfterParsing) {
   EXPECT_TRUE(FogFailsWith(
       R"({"mode": "linear", "start_m": 100, "end_m": 100, "colour": [1, 1, 1]})",
       "fog.end_m = 100: equal to fog.start_m (a division by zero in the GL formula f = (end - c) "
-      "/ (end - start)); valid range: any finite number other than fog.start_m = 100, m"));
+      "/ (end - start)); valid range: [-1e10, 1e10] m, other than fog.start_m = 100 as a float"));
   EXPECT_TRUE(FogFailsWith(R"({"mode": "exp", "density_per_m": 0.001, "colour": [1, -1, 1]})",
-                           "fog.colour[1] = -1: out of range; valid range: [0, inf) cd m^-2 "
+                           "fog.colour[1] = -1: out of range; valid range: [0, 1e12] cd m^-2 "
                            "(linear sRGB)"));
   EXPECT_TRUE(FogFailsWith(R"({"mode": "medium", "extinction_per_m": 0.002,
                                "density": {"type": "constant"}, "phase": {"g": 1}})",
-                           "fog.phase.g = 1: out of range; valid range: (-1, 1)"));
+                           "fog.phase.g = 1: out of range; valid range: [-0.99, 0.99]"));
 }
 
 TEST(FogJsonErrors, DuplicateKey) {
@@ -692,7 +694,7 @@ TEST(FogFromJson, MessagePathsStartWithFog) {
   EXPECT_TRUE(fails_with(R"({"density_per_m": 0.001})",
                          "f.json: fog.mode: missing required key (a fog needs it)"));
   EXPECT_TRUE(fails_with(R"({"mode": "exp", "density_per_m": -1, "colour": [1, 1, 1]})",
-                         "f.json: fog.density_per_m = -1: out of range; valid range: [0, inf) "
+                         "f.json: fog.density_per_m = -1: out of range; valid range: [0, 1e6] "
                          "m^-1"));
   EXPECT_TRUE(fails_with(R"({"mode": "medium", "extinction_per_m": 0.002,
       "density": {"type": "exponential", "scale_height_m": 100, "scale_height_m": 200}})",
@@ -742,7 +744,7 @@ AtmosphereParams EveryKind() {
   p.solar_irradiance = SpectrumSpec::constant(1.8);
   p.sun_angular_radius_rad = 0.01;
   p.bottom_radius_m = 3389.5e3;
-  p.top_radius_m = 3389.5e3 + 1.0 / 3.0;
+  p.top_radius_m = 3389.5e3 + 10.0 / 3.0;
   return p;
 }
 

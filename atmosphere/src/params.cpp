@@ -6,13 +6,16 @@
 #include "atmosphere/params.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "atmosphere/envelope.h"
 #include "atmosphere/spectral_data.h"
 #include "atmosphere/units.h"
 #include "params_internal.h"
@@ -127,15 +130,42 @@ struct Range {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A limit as people write it: 1e7, 1e-3, 0.99, 6360000 (six significant digits,
+// no "+" or leading zeros in the exponent). Limits are round numbers; values in
+// messages use number(), which reads back exactly.
+std::string limit(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", v);
+  std::string text = buffer;
+  const size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  std::string exponent = text.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent = exponent.substr(1);
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  return text.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
+}
+
 Range positive(const std::string& unit) { return {0.0, false, kInf, false, "(0, inf) " + unit}; }
-Range non_negative(const std::string& unit) { return {0.0, true, kInf, false, "[0, inf) " + unit}; }
 Range any_finite(const std::string& unit) {
   return {-kInf, false, kInf, false, "any finite number, " + unit};
 }
+Range closed(double lo, double hi, const std::string& unit) {
+  return {lo, true, hi, true,
+          "[" + limit(lo) + ", " + limit(hi) + "]" + (unit.empty() ? "" : " ") + unit};
+}
 Range unit_interval() { return {0.0, true, 1.0, true, "[0, 1]"}; }
 // A Henyey-Greenstein (or Cornette-Shanks) asymmetry parameter: |g| = 1 is a
-// delta function, which no quadrature can integrate.
-Range asymmetry() { return {-1.0, false, 1.0, false, "(-1, 1)"}; }
+// delta function, and beyond 0.99 no quadrature over directions resolves the
+// forward peak (envelope.h).
+Range asymmetry() { return closed(-envelope::kMaxAbsG, envelope::kMaxAbsG, ""); }
+// Coefficients (m^-1 at density 1), each value; validate() also bounds each
+// medium's optical depth (check_optical_depth).
+Range coefficient() { return closed(0.0, envelope::kMaxCoefficientPerM, "m^-1"); }
+// Lengths of a density profile (scale heights, tent half widths), m.
+Range profile_length() {
+  return closed(envelope::kMinProfileLengthM, envelope::kMaxProfileLengthM, "m");
+}
 
 class Problems {
  public:
@@ -155,6 +185,7 @@ class Problems {
   }
 
   bool empty() const { return lines_.empty(); }
+  size_t count() const { return lines_.size(); }
   Status status() const {
     if (lines_.empty()) return Status::ok_status();
     std::string message;
@@ -180,7 +211,7 @@ bool check_spectrum(Problems& problems, const std::string& path, const SpectrumS
 
     case SpectrumSpec::Kind::kPowerLaw: {
       // value * (lambda / at_nm)^-exponent has the sign of `value` everywhere, so
-      // the lower bound (0 or -inf here) holds everywhere if it holds for `value`.
+      // the lower bound (0 here) holds everywhere if it holds for `value`.
       Range lower = range;
       lower.hi = kInf;
       lower.hi_closed = false;
@@ -188,20 +219,29 @@ bool check_spectrum(Problems& problems, const std::string& path, const SpectrumS
       ok = problems.number_in(path + ".at_nm", spec.at_nm, positive("nm")) && ok;
       ok = problems.number_in(path + ".angstrom_exponent", spec.exponent, any_finite("unitless")) &&
            ok;
-      if (ok && std::isfinite(range.hi)) {
-        // A power law is monotonic, so its extremes over the range are at the ends.
-        for (double lambda : {kMinWavelengthNm, kMaxWavelengthNm}) {
-          const double v = spec.at(lambda);
-          if (!range.contains(v)) {
-            problems.add(path + " = " + number(v) + " at " + number(lambda) +
-                         " nm (power law): out of range; valid range: " + range.text +
-                         " at every wavelength in 360-830 nm");
-            ok = false;
-            break;
-          }
+      if (!ok) return false;
+      // A power law is monotonic, so its extremes over 360-830 nm (every
+      // wavelength the integrators use) are at the ends. Its factor must be
+      // finite there on its own: a value of 0 times an infinite factor is NaN.
+      for (double lambda : {kMinWavelengthNm, kMaxWavelengthNm}) {
+        const double factor = std::pow(lambda / spec.at_nm, -spec.exponent);
+        if (!std::isfinite(factor)) {
+          problems.add(path + ".angstrom_exponent = " + number(spec.exponent) + ": (" +
+                       number(lambda) + " nm / at_nm = " + number(spec.at_nm) +
+                       " nm)^-angstrom_exponent = " + number(factor) +
+                       " overflows; valid: a power law whose factor (lambda / "
+                       "at_nm)^-angstrom_exponent is finite at every wavelength in 360-830 nm");
+          return false;
+        }
+        const double v = spec.value * factor;
+        if (!range.contains(v)) {
+          problems.add(path + " = " + number(v) + " at " + number(lambda) +
+                       " nm (power law): out of range; valid range: " + range.text +
+                       " at every wavelength in 360-830 nm");
+          return false;
         }
       }
-      return ok;
+      return true;
     }
 
     case SpectrumSpec::Kind::kTable: {
@@ -243,23 +283,81 @@ bool check_spectrum(Problems& problems, const std::string& path, const SpectrumS
   return false;
 }
 
+// Checks a profile's parameters (within the envelope's lengths, so that each is
+// a normal float and the float path's altitude / length stays finite). Returns
+// whether it is valid, so that its largest density can be evaluated.
 // `valid_types` lists the types the medium allows, for the message about an
 // unknown one.
-void check_profile(Problems& problems, const std::string& path, const DensityProfile& profile,
+bool check_profile(Problems& problems, const std::string& path, const DensityProfile& profile,
                    const std::string& valid_types = detail::name_list(detail::kProfileTypeNames)) {
   switch (profile.type) {
     case DensityProfile::Type::kExponential:
-      problems.number_in(path + ".scale_height_m", profile.scale_height_m, positive("m"));
-      return;
-    case DensityProfile::Type::kTent:
-      problems.number_in(path + ".center_m", profile.center_m, any_finite("m"));
-      problems.number_in(path + ".half_width_m", profile.half_width_m, positive("m"));
-      return;
+      return problems.number_in(path + ".scale_height_m", profile.scale_height_m, profile_length());
+    case DensityProfile::Type::kTent: {
+      const bool centre_ok = problems.number_in(
+          path + ".center_m", profile.center_m,
+          closed(-envelope::kMaxProfileCentreM, envelope::kMaxProfileCentreM, "m"));
+      return problems.number_in(path + ".half_width_m", profile.half_width_m, profile_length()) &&
+             centre_ok;
+    }
     case DensityProfile::Type::kConstant:
-      return;
+      return true;
   }
   problems.add(path + ".type = " + std::to_string(static_cast<int>(profile.type)) +
                ": unknown profile type; valid: " + valid_types);
+  return false;
+}
+
+// The geometry the optical-depth bound needs: the atmosphere's thickness and
+// the longest chord through its shell, 2 sqrt(top^2 - bottom^2) (written as a
+// product: the difference of two large squares loses digits), m.
+struct Shell {
+  double thickness_m;
+  double chord_m;
+};
+
+Shell shell_of(const AtmosphereParams& params) {
+  const double thickness = params.top_radius_m - params.bottom_radius_m;
+  return {thickness, 2.0 * std::sqrt(thickness * (params.top_radius_m + params.bottom_radius_m))};
+}
+
+// The largest value of a valid spectrum over 360-830 nm and a wavelength where
+// it is taken (the ends or a table node: a power law is monotonic, a table
+// piecewise linear).
+std::pair<double, double> largest_value(const SpectrumSpec& spec) {
+  std::pair<double, double> best{spec.at(kMinWavelengthNm), kMinWavelengthNm};
+  auto consider = [&](double lambda) {
+    const double v = spec.at(lambda);
+    if (v > best.first) best = {v, lambda};
+  };
+  consider(kMaxWavelengthNm);
+  if (spec.kind == SpectrumSpec::Kind::kTable) {
+    for (double lambda : spec.nm) {
+      if (lambda > kMinWavelengthNm && lambda < kMaxWavelengthNm) consider(lambda);
+    }
+  }
+  return best;
+}
+
+// Bounds the optical depth a medium can give any path: its largest coefficient
+// over 360-830 nm (`path`, a valid spectrum) times its profile's largest
+// density over [0, thickness] (`profile_path`, a valid profile) times the
+// longest chord through the atmosphere, at most envelope::kMaxOpticalDepth
+// (envelope.h derives why that keeps every float the shaders form finite).
+void check_optical_depth(Problems& problems, const std::string& path, const SpectrumSpec& spec,
+                         const std::string& profile_path, const DensityProfile& profile,
+                         const Shell& shell) {
+  const auto [coefficient, lambda] = largest_value(spec);
+  const double rho = max_density(profile, shell.thickness_m);
+  const double tau = coefficient * rho * shell.chord_m;
+  if (!(tau > envelope::kMaxOpticalDepth)) return;
+  problems.add(path + " = " + number(coefficient) + " at " + number(lambda) +
+               " nm: an optical depth of up to " + limit(tau) + " (x " + profile_path +
+               "'s largest density " + limit(rho) + " x the longest path through the atmosphere, " +
+               limit(shell.chord_m) + " m); valid range: [0, " +
+               limit(envelope::kMaxOpticalDepth / (rho * shell.chord_m)) +
+               "] m^-1 here (an optical depth of at most " + limit(envelope::kMaxOpticalDepth) +
+               " per medium)");
 }
 
 // The wavelengths at which two valid spectra are compared: a 1 nm grid over
@@ -291,7 +389,7 @@ void check_fog(Problems& problems, const FogParams& fog) {
   }
 
   if (fog.mode == FogMode::kMedium) {
-    check_spectrum(problems, "fog.extinction_per_m", fog.extinction_per_m, non_negative("m^-1"));
+    check_spectrum(problems, "fog.extinction_per_m", fog.extinction_per_m, coefficient());
     check_spectrum(problems, "fog.albedo", fog.albedo, unit_interval());
     problems.number_in("fog.phase.g", fog.g, asymmetry());
     // fog.h defines a fog medium's density as homogeneous or exponential height
@@ -307,30 +405,36 @@ void check_fog(Problems& problems, const FogParams& fog) {
       check_profile(problems, "fog.density", fog.density, fog_types);
     }
     check_spectrum(problems, "fog.ambient_radiance", fog.ambient_radiance,
-                   non_negative("W m^-2 sr^-1 nm^-1"));
-    problems.number_in("fog.start_distance_m", fog.start_distance_m, non_negative("m"));
+                   closed(0.0, envelope::kMaxAmbientRadiance, "W m^-2 sr^-1 nm^-1"));
+    problems.number_in("fog.start_distance_m", fog.start_distance_m,
+                       closed(0.0, envelope::kMaxFogDistanceM, "m"));
     problems.number_in("fog.max_opacity", fog.max_opacity, unit_interval());
     return;
   }
 
   // The GL modes.
   if (fog.mode == FogMode::kLinear) {
-    const bool start_ok = problems.number_in("fog.start_m", fog.start_m, any_finite("m"));
-    const bool end_ok = problems.number_in("fog.end_m", fog.end_m, any_finite("m"));
+    const Range distance = closed(-envelope::kMaxFogDistanceM, envelope::kMaxFogDistanceM, "m");
+    const bool start_ok = problems.number_in("fog.start_m", fog.start_m, distance);
+    const bool end_ok = problems.number_in("fog.end_m", fog.end_m, distance);
     // end < start is allowed (GL allows it: fog that thins with distance); equal
-    // ends leave f = (end - c) / (end - start) undefined.
-    if (start_ok && end_ok && fog.end_m == fog.start_m) {
-      problems.add("fog.end_m = " + number(fog.end_m) +
-                   ": equal to fog.start_m (a division by zero in the GL formula f = (end - c) / "
-                   "(end - start)); valid range: any finite number other than fog.start_m = " +
-                   number(fog.start_m) + ", m");
+    // ends leave f = (end - c) / (end - start) undefined, and so do ends that
+    // differ as doubles but not as the floats the GPU computes with.
+    if (start_ok && end_ok && static_cast<float>(fog.end_m) == static_cast<float>(fog.start_m)) {
+      problems.add("fog.end_m = " + number(fog.end_m) + ": equal to fog.start_m" +
+                   (fog.end_m == fog.start_m ? std::string() : " in single precision (the GPU's)") +
+                   " (a division by zero in the GL formula f = (end - c) / (end - start)); "
+                   "valid range: " +
+                   distance.text + ", other than fog.start_m = " + number(fog.start_m) +
+                   " as a float");
     }
   } else {
-    problems.number_in("fog.density_per_m", fog.density_per_m, non_negative("m^-1"));
+    problems.number_in("fog.density_per_m", fog.density_per_m,
+                       closed(0.0, envelope::kMaxGlFogDensityPerM, "m^-1"));
   }
   for (glm::length_t i = 0; i < 3; ++i) {
     problems.number_in("fog.colour[" + std::to_string(i) + "]", fog.colour[i],
-                       non_negative("cd m^-2 (linear sRGB)"));
+                       closed(0.0, envelope::kMaxFogColour, "cd m^-2 (linear sRGB)"));
   }
   if (name_of(detail::kFogDistanceNames, fog.distance).empty()) {
     problems.add("fog.distance = " + std::to_string(static_cast<int>(fog.distance)) +
@@ -381,28 +485,65 @@ Status validate(const AtmosphereParams& params) {
   Problems problems;
 
   const bool bottom_ok =
-      problems.number_in("bottom_radius_m", params.bottom_radius_m, positive("m"));
+      problems.number_in("bottom_radius_m", params.bottom_radius_m,
+                         closed(envelope::kMinBottomRadiusM, envelope::kMaxBottomRadiusM, "m"));
+  bool top_ok = false;
   if (bottom_ok) {
-    problems.number_in("top_radius_m", params.top_radius_m,
-                       {params.bottom_radius_m, false, kInf, false,
-                        "(bottom_radius_m = " + number(params.bottom_radius_m) + ", inf) m"});
+    const double bottom = params.bottom_radius_m;
+    top_ok = problems.number_in(
+        "top_radius_m", params.top_radius_m,
+        {bottom + envelope::kMinThicknessM, true, bottom + envelope::kMaxThicknessM, true,
+         "[bottom_radius_m + " + limit(envelope::kMinThicknessM) + ", bottom_radius_m + " +
+             limit(envelope::kMaxThicknessM) + "] m = [" +
+             number(bottom + envelope::kMinThicknessM) + ", " +
+             number(bottom + envelope::kMaxThicknessM) + "] m (an atmosphere " +
+             limit(envelope::kMinThicknessM) + " to " + limit(envelope::kMaxThicknessM) +
+             " m thick)"});
+    // The float path holds the radii as floats (24 bits: a spacing of 2^-23 of
+    // the radius, 8 m at 1e8 m) and takes the thickness as their difference:
+    // where it differs from the double one by more than half (0 where both
+    // round to one float, and h / thickness is NaN), the GPU renders another
+    // atmosphere. Three spacings are always enough (the top's spacing is at
+    // most twice the bottom's); on Earth's radius 1 m is.
+    const double thickness = params.top_radius_m - bottom;
+    const double float_thickness = static_cast<double>(static_cast<float>(params.top_radius_m)) -
+                                   static_cast<double>(static_cast<float>(bottom));
+    if (top_ok && std::abs(float_thickness - thickness) > 0.5 * thickness) {
+      const double spacing =
+          std::ldexp(1.0, std::ilogb(static_cast<float>(bottom)) - (FLT_MANT_DIG - 1));
+      problems.add("top_radius_m = " + number(params.top_radius_m) + ": an atmosphere " +
+                   number(thickness) + " m thick is " + number(float_thickness) +
+                   " m thick in single precision (the GPU's; a float's spacing at "
+                   "bottom_radius_m = " +
+                   number(bottom) + " is " + limit(spacing) +
+                   " m); valid range: a thickness within half of its float value, e.g. at "
+                   "least " +
+                   limit(3.0 * spacing) + " m on this planet");
+      top_ok = false;
+    }
   } else {
     problems.number_in("top_radius_m", params.top_radius_m,
-                       {0.0, false, kInf, false, "(bottom_radius_m, inf) m"});
+                       {0.0, false, kInf, false, "(bottom_radius_m, bottom_radius_m + 1e7] m"});
   }
+  const bool geometry_ok = bottom_ok && top_ok;
+  const Shell shell = geometry_ok ? shell_of(params) : Shell{0.0, 0.0};
 
   if (params.rayleigh) {
-    check_spectrum(problems, "rayleigh.scattering_per_m", params.rayleigh->scattering_per_m,
-                   non_negative("m^-1"));
-    check_profile(problems, "rayleigh.density", params.rayleigh->density);
+    const bool spectrum_ok = check_spectrum(problems, "rayleigh.scattering_per_m",
+                                            params.rayleigh->scattering_per_m, coefficient());
+    const bool profile_ok = check_profile(problems, "rayleigh.density", params.rayleigh->density);
+    if (geometry_ok && spectrum_ok && profile_ok) {
+      check_optical_depth(problems, "rayleigh.scattering_per_m", params.rayleigh->scattering_per_m,
+                          "rayleigh.density", params.rayleigh->density, shell);
+    }
   }
 
   if (params.mie) {
     const MieMedium& m = *params.mie;
     const bool scattering_ok =
-        check_spectrum(problems, "mie.scattering_per_m", m.scattering_per_m, non_negative("m^-1"));
+        check_spectrum(problems, "mie.scattering_per_m", m.scattering_per_m, coefficient());
     const bool extinction_ok =
-        check_spectrum(problems, "mie.extinction_per_m", m.extinction_per_m, non_negative("m^-1"));
+        check_spectrum(problems, "mie.extinction_per_m", m.extinction_per_m, coefficient());
     if (scattering_ok && extinction_ok) {
       // Scattering is part of extinction (absorption = extinction - scattering >= 0).
       // A relative slack of 1e-12 lets equal spectra written differently pass.
@@ -418,7 +559,12 @@ Status validate(const AtmosphereParams& params) {
         }
       }
     }
-    check_profile(problems, "mie.density", m.density);
+    const bool profile_ok = check_profile(problems, "mie.density", m.density);
+    // Scattering is at most extinction, so extinction's bound covers both.
+    if (geometry_ok && extinction_ok && profile_ok) {
+      check_optical_depth(problems, "mie.extinction_per_m", m.extinction_per_m, "mie.density",
+                          m.density, shell);
+    }
     if (detail::name_of(detail::kMiePhaseModelNames, m.phase_model).empty()) {
       problems.add(
           "mie.phase.model = " + std::to_string(static_cast<int>(m.phase_model)) +
@@ -428,17 +574,31 @@ Status validate(const AtmosphereParams& params) {
   }
 
   if (params.ozone) {
-    check_spectrum(problems, "ozone.absorption_per_m", params.ozone->absorption_per_m,
-                   non_negative("m^-1"));
-    check_profile(problems, "ozone.density", params.ozone->density);
+    const bool spectrum_ok = check_spectrum(problems, "ozone.absorption_per_m",
+                                            params.ozone->absorption_per_m, coefficient());
+    const bool profile_ok = check_profile(problems, "ozone.density", params.ozone->density);
+    if (geometry_ok && spectrum_ok && profile_ok) {
+      check_optical_depth(problems, "ozone.absorption_per_m", params.ozone->absorption_per_m,
+                          "ozone.density", params.ozone->density, shell);
+    }
   }
 
   check_spectrum(problems, "ground_albedo", params.ground_albedo, unit_interval());
   check_spectrum(problems, "solar_irradiance", params.solar_irradiance,
-                 non_negative("W m^-2 nm^-1"));
+                 closed(0.0, envelope::kMaxSolarIrradiance, "W m^-2 nm^-1"));
   problems.number_in("sun_angular_radius_rad", params.sun_angular_radius_rad,
-                     {0.0, false, kPi / 2.0, false, "(0, pi/2) rad"});
-  if (params.fog) check_fog(problems, *params.fog);
+                     {envelope::kMinSunAngularRadiusRad, true, kPi / 2.0, false,
+                      "[" + limit(envelope::kMinSunAngularRadiusRad) + ", pi/2) rad"});
+  if (params.fog) {
+    const size_t before = problems.count();
+    check_fog(problems, *params.fog);
+    const FogParams& fog = *params.fog;
+    // The fog medium's optical depth, once the fog itself is valid.
+    if (geometry_ok && problems.count() == before && fog.mode == FogMode::kMedium) {
+      check_optical_depth(problems, "fog.extinction_per_m", fog.extinction_per_m, "fog.density",
+                          fog.density, shell);
+    }
+  }
 
   return problems.status();
 }

@@ -35,4 +35,18 @@ double density(const DensityProfile& profile, double altitude_m) {
   return 0.0;
 }
 
+double max_density(const DensityProfile& profile, double thickness_m) {
+  switch (profile.type) {
+    case DensityProfile::Type::kExponential:
+      // exp(-h / H) falls from the ground for H > 0 (validate() requires it) and
+      // rises toward the top for H < 0.
+      return std::max(density(profile, 0.0), density(profile, thickness_m));
+    case DensityProfile::Type::kTent:
+      return density(profile, std::clamp(profile.center_m, 0.0, std::max(thickness_m, 0.0)));
+    case DensityProfile::Type::kConstant:
+      return 1.0;
+  }
+  return 0.0;
+}
+
 }  // namespace atmosphere

@@ -5,6 +5,8 @@
 #include <glm/matrix.hpp>
 #include <sstream>
 
+#include "atmosphere/envelope.h"
+
 namespace atmosphere {
 
 glm::dvec3 up_vector(UpAxis up) {
@@ -94,14 +96,23 @@ Status validate(const SceneView& view, double bottom_radius_m) {
     const glm::dvec3 c = *view.planet_centre;
     if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
       error << "view.planet_centre must be finite\n";
-    } else if (finite(view.view) &&
-               glm::length(camera_planet_position(view, bottom_radius_m)) < bottom_radius_m) {
-      error << "view.planet_centre puts the camera below the ground (its distance from the "
-               "centre is less than the planet's radius, "
-            << bottom_radius_m << " m)\n";
+    } else if (finite(view.view)) {
+      const double distance = glm::length(camera_planet_position(view, bottom_radius_m));
+      if (distance < bottom_radius_m) {
+        error << "view.planet_centre puts the camera below the ground (its distance from the "
+                 "centre is less than the planet's radius, "
+              << bottom_radius_m << " m)\n";
+      } else if (distance - bottom_radius_m > envelope::kMaxCameraAltitudeM) {
+        error << "view.planet_centre puts the camera " << distance - bottom_radius_m
+              << " m above the ground; valid: at most " << envelope::kMaxCameraAltitudeM
+              << " m (envelope.h)\n";
+      }
     }
-  } else if (!(view.camera_altitude_m >= 0.0) || !std::isfinite(view.camera_altitude_m)) {
-    error << "view.camera_altitude_m = " << view.camera_altitude_m << " must be finite and >= 0\n";
+  } else if (!(view.camera_altitude_m >= envelope::kMinCameraAltitudeM &&
+               view.camera_altitude_m <= envelope::kMaxCameraAltitudeM)) {
+    error << "view.camera_altitude_m = " << view.camera_altitude_m << " is outside ["
+          << envelope::kMinCameraAltitudeM << ", " << envelope::kMaxCameraAltitudeM
+          << "] m (the ground to the envelope's highest camera, envelope.h)\n";
   }
   std::string text = error.str();
   if (text.empty()) return {};

@@ -14,6 +14,7 @@
 
 #include "atmosphere/camera.h"
 #include "atmosphere/colour.h"
+#include "atmosphere/envelope.h"
 #include "atmosphere/path_tracer.h"
 #include "atmosphere/reference.h"
 #include "atmosphere/spectrum.h"
@@ -50,7 +51,8 @@ int run_probe(CLI::App& app, ProbeArgs& args) {
   auto usage = [&](const std::string& message) { return usage_error(cmd, message); };
 
   for (const atmosphere::Status& s : {
-           check_range("--altitude", args.altitude_m, 0.0, 1.0e9, "m"),
+           check_range("--altitude", args.altitude_m, atmosphere::envelope::kMinCameraAltitudeM,
+                       atmosphere::envelope::kMaxCameraAltitudeM, "m"),
            check_range("--view-zenith", args.view_zenith_deg, 0.0, 180.0, "degrees"),
            check_range("--view-azimuth", args.view_azimuth_deg, -360.0, 360.0, "degrees"),
            check_range("--sun-zenith", args.sun_zenith_deg, 0.0, 180.0, "degrees"),

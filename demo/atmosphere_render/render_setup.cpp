@@ -4,6 +4,7 @@
 #include <iterator>
 #include <memory>
 
+#include "atmosphere/envelope.h"
 #include "atmosphere/environment_map.h"
 #include "atmosphere/quality_presets.h"
 #include "atmosphere/units.h"
@@ -103,7 +104,8 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   for (const Status& st : {
            check_range(name(kSunElevation), s.sun_elevation_deg, -90.0, 90.0, "degrees"),
            check_range(name(kSunAzimuth), s.sun_azimuth_deg, -360.0, 360.0, "degrees"),
-           check_range(name(kAltitude), s.altitude_m, 0.0, 1.0e9, "m"),
+           check_range(name(kAltitude), s.altitude_m, atmosphere::envelope::kMinCameraAltitudeM,
+                       atmosphere::envelope::kMaxCameraAltitudeM, "m"),
            check_range(name(kYaw), s.yaw_deg, -360.0, 360.0, "degrees"),
            check_range(name(kPitch), s.pitch_deg, -90.0, 90.0, "degrees"),
            check_positive(name(kExposure), s.exposure, "exposure in cd^-1 m^2"),

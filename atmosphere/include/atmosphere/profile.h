@@ -21,4 +21,9 @@ struct DensityProfile {
 // the planet, are clamped to the ground value).
 double density(const DensityProfile& profile, double altitude_m);
 
+// The largest relative density over altitudes [0, thickness_m] (exact: an
+// exponential peaks at the ground, a tent at its centre clamped into the
+// range). validate() bounds each medium's optical depth with it (envelope.h).
+double max_density(const DensityProfile& profile, double thickness_m);
+
 }  // namespace atmosphere

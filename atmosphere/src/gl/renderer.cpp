@@ -13,6 +13,7 @@
 #include <sstream>
 #include <utility>
 
+#include "atmosphere/envelope.h"
 #include "atmosphere/spectrum.h"
 #include "atmosphere/units.h"
 #include "gl/core/gl_api.h"
@@ -155,8 +156,12 @@ void check_sky_view(Problems& p, const SkyView& view) {
   if (c.model == CameraModel::kPerspective && !(c.fov_rad > 0.0 && c.fov_rad < kPi)) {
     p.add() << "view.camera.fov_rad = " << c.fov_rad << " is outside (0, pi)\n";
   }
-  if (!(view.altitude_m >= 0.0) || !std::isfinite(view.altitude_m)) {
-    p.add() << "view.altitude_m = " << view.altitude_m << " must be finite and >= 0\n";
+  // Below the ground is an error (not a clamp), and so is beyond the envelope.
+  if (!(view.altitude_m >= envelope::kMinCameraAltitudeM &&
+        view.altitude_m <= envelope::kMaxCameraAltitudeM)) {
+    p.add() << "view.altitude_m = " << view.altitude_m << " is outside ["
+            << envelope::kMinCameraAltitudeM << ", " << envelope::kMaxCameraAltitudeM
+            << "] m (the ground to the envelope's highest camera, envelope.h)\n";
   }
   if (!(std::abs(view.sun_elevation_rad) <= 0.5 * kPi + 1e-12)) {
     p.add() << "view.sun_elevation_rad = " << view.sun_elevation_rad
