@@ -545,8 +545,8 @@ TEST_F(CliRender, NonFiniteParameterFilesExitWith2AndEnvelopeEdgesRenderFinite) 
     p.solar_irradiance = SpectrumSpec::constant(1e6);
     p.sun_angular_radius_rad = 1e-5;
   });
-  for (const std::string& view :
-       {"--sun-elevation 0 --altitude 0", "--sun-elevation 90 --altitude 1e9"}) {
+  for (const char* view : {"--sun-elevation 0 --altitude 0", "--sun-elevation 90 --altitude 1e9",
+                           "--sun-elevation -90 --camera equirect --altitude 0"}) {
     const atmosphere::Image image = render_pfm(
         "--backend gpu --size 16x16 --params " + shell_quote(edges) + " " + view, "edges");
     ASSERT_GT(image.pixels.size(), 0u) << view;

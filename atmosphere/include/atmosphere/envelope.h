@@ -128,7 +128,8 @@ constexpr double kMaxCameraAltitudeM = 1e9;
 // the bound does not assume the attenuation helps). A colour weight (the CIE
 // functions times 683 lm/W and the XYZ -> sRGB matrix, summed over the
 // wavelengths; or the RGB mode's fitted weights) is below kMaxColourWeight
-// (tests/test_params.cpp measures the largest: 4e5 for the hat weights).
+// (tests/test_envelope.cpp measures the largest: 1.5e5, the hat weights of one
+// wavelength; the presets' fitted RGB weights are no larger).
 constexpr double kMaxColourWeight = 1e7;
 // The multiple-scattering table: the series 1 / (1 - f_ms) is capped at 100
 // (multiple_scattering.glsl), and each of its up to 8 iterations adds at most
