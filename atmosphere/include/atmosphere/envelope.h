@@ -50,7 +50,8 @@ constexpr double kMaxProfileCentreM = 1e10;
 // to the ground: a line's length inside the shell grows with its distance from
 // the centre until it grazes the ground). This is the density bound: Earth's
 // media scaled by 1e3 on the largest planet of the envelope (chord 9.2e7 m) give
-// 1.1e7, and a fog with a visibility of 1 m (3.9 m^-1) filling it 3.6e8. A path
+// at most 6.8e6 (Rayleigh at 360 nm), and a fog with a visibility of 1 m
+// (3.9 m^-1) filling it 3.6e8. A path
 // beyond an optical depth of ~750 is black in double and beyond ~104 in float,
 // so the bound costs nothing real.
 constexpr double kMaxOpticalDepth = 1e9;
@@ -123,8 +124,8 @@ constexpr double kMaxCameraAltitudeM = 1e9;
 // optical depth, the attenuation <= 1), and the multiple-scattering table's
 // Psi_ms adds at most kMultipleScatteringGain times the second order. The
 // quadrature's nodes never weigh more than twice the path (Simpson's weights),
-// so the sum of beta rho dt over a path is at most 2 kMaxMedia kMaxOpticalDepth whatever
-// the spacing (one node may carry a whole optically thick step unattenuated:
+// so the sum of beta rho dt over a path is at most 2 kMaxMedia kMaxOpticalDepth
+// whatever the spacing (one node may carry a whole optically thick step unattenuated:
 // the bound does not assume the attenuation helps). A colour weight (the CIE
 // functions times 683 lm/W and the XYZ -> sRGB matrix, summed over the
 // wavelengths; or the RGB mode's fitted weights) is below kMaxColourWeight
