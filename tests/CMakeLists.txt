@@ -80,6 +80,7 @@ endif()
 
 add_subdirectory(benchmarks)
 add_subdirectory(package)
+add_subdirectory(stress)
 
 # Formatting is part of the tests where clang-format is installed.
 find_program(CLANG_FORMAT_EXECUTABLE clang-format)

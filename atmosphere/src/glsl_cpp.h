@@ -65,13 +65,18 @@ inline vec4 texture(const sampler2DArray& sampler, const vec3& uvw) {
   const float a = x - x0;
   const float b = y - y0;
   // Clamp in float before converting, so that huge or NaN coordinates cannot
-  // overflow the int conversion.
+  // overflow the int conversion: fmax/fmin, not std::clamp, which returns a NaN
+  // unchanged (a NaN coordinate then reads texel 0, and its NaN weight makes
+  // the result NaN, as it would be on a GPU, instead of reading out of bounds).
   const float max_i = static_cast<float>(sampler.width - 1);
   const float max_j = static_cast<float>(sampler.height - 1);
-  const int i0 = static_cast<int>(std::clamp(x0, 0.0f, max_i));
-  const int i1 = static_cast<int>(std::clamp(x0 + 1.0f, 0.0f, max_i));
-  const int j0 = static_cast<int>(std::clamp(y0, 0.0f, max_j));
-  const int j1 = static_cast<int>(std::clamp(y0 + 1.0f, 0.0f, max_j));
+  const auto texel_index = [](float t, float max_t) {
+    return static_cast<int>(std::fmin(std::fmax(t, 0.0f), max_t));
+  };
+  const int i0 = texel_index(x0, max_i);
+  const int i1 = texel_index(x0 + 1.0f, max_i);
+  const int j0 = texel_index(y0, max_j);
+  const int j1 = texel_index(y0 + 1.0f, max_j);
   const vec4 bottom = mix(sampler.texel(i0, j0, layer), sampler.texel(i1, j0, layer), a);
   const vec4 top = mix(sampler.texel(i0, j1, layer), sampler.texel(i1, j1, layer), a);
   return mix(bottom, top, b);

@@ -99,10 +99,21 @@ float distance_to_nearest_atmosphere_boundary(IN(AtmosphereParameters) atmospher
 // Written as r_d = r + d (2 r mu + d) / (r + r_d): the correction is computed to
 // float relative precision and the only large rounding left is the final one of
 // r_d itself (0.25 m at the Earth's radius), where sqrt(r^2 + ...) would add the
-// rounding of r^2 (another ~0.2 m) on top.
+// rounding of r^2 (another ~0.2 m) on top. The r_d in the denominator is
+// formed from the perigee instead, r_d^2 = r^2 (1 - mu)(1 + mu) + (d + r mu)^2,
+// a sum of two non-negative terms (1 - mu and 1 + mu are exact in float near
+// +-1): r^2 + delta would cancel near the perigee of a long ray whose lowest
+// point is far below its start (a 1 km planet seen from 5000 km: r^2 + delta ~
+// 3e6 m^2 from terms of 2.5e13, so the denominator, and r_d, erred by a
+// kilometre).
+float get_radius_at_distance_estimate(float r, float mu, float d) {
+  float along = d + r * mu;  // the signed distance past the perigee
+  return safe_sqrt(r * r * ((1.0f - mu) * (1.0f + mu)) + along * along);
+}
+
 float radius_at_distance(float r, float mu, float d) {
   float delta = d * (2.0f * r * mu + d);
-  float r_d0 = safe_sqrt(r * r + delta);
+  float r_d0 = get_radius_at_distance_estimate(r, mu, d);
   return r + delta / max(r + r_d0, 1e-30f);
 }
 
@@ -144,7 +155,7 @@ bool move_to_top_atmosphere_boundary(IN(AtmosphereParameters) atmosphere, INOUT(
 // needs this; the atmosphere's kilometres do not mind either way.
 float altitude_at_distance(float h, float r, float mu, float d) {
   float delta = d * (2.0f * r * mu + d);
-  float r_d0 = safe_sqrt(r * r + delta);
+  float r_d0 = get_radius_at_distance_estimate(r, mu, d);
   return h + delta / max(r + r_d0, 1e-30f);
 }
 

@@ -1,0 +1,27 @@
+// The parameterised test over the atmosphere corners (stress_corners.h): one
+// test per corner and check, named after the corner, so that ctest runs them
+// in parallel and a failure names its corner. A corner with a known envelope
+// gap is skipped with its reason.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "stress/stress_corners.h"
+
+namespace atmosphere::stress {
+
+class StressCorner : public ::testing::TestWithParam<const AtmosphereCorner*> {};
+
+inline std::string corner_test_name(const ::testing::TestParamInfo<const AtmosphereCorner*>& p) {
+  return p.param->name;
+}
+
+// The corner of the running test; skips it (from the test body) when the
+// envelope does not yet cover it.
+#define ATMOSPHERE_STRESS_CORNER(corner)       \
+  const AtmosphereCorner* corner = GetParam(); \
+  if (const std::string gap = known_envelope_gap(*corner); !gap.empty()) GTEST_SKIP() << gap
+
+}  // namespace atmosphere::stress

@@ -1,0 +1,135 @@
+#include "stress/stress_corners.h"
+
+#include <cmath>
+
+#include "atmosphere/units.h"
+#include "stress/stress_scale.h"
+
+namespace atmosphere::stress {
+
+const std::vector<AtmosphereCorner>& atmosphere_corners() {
+  constexpr double kEarthR = 6360e3;
+  constexpr double kEarthH = 60e3;
+  static const std::vector<AtmosphereCorner> corners = {
+      {"earth", kEarthR, kEarthH, 1.0, 0.8, true},
+      {"earth_sparse", kEarthR, kEarthH, kMinDensityScale, 0.8, true},
+      {"earth_dense", kEarthR, kEarthH, kMaxDensityScale, 0.8, true},
+      {"earth_g_backward", kEarthR, kEarthH, 1.0, kMinMieG, false},
+      {"earth_g_forward", kEarthR, kEarthH, 1.0, kMaxMieG, true},
+      {"earth_g_zero", kEarthR, kEarthH, 1.0, 0.0, false},
+      {"earth_thinnest", kEarthR, kMinThicknessM, 1.0, 0.8, false},
+      {"earth_thickest", kEarthR, kMaxThicknessM, 1.0, 0.8, false},
+      {"tiny_planet", kMinBottomRadiusM, kEarthH, 1.0, 0.8, false},
+      {"tiny_planet_thinnest", kMinBottomRadiusM, kMinThicknessM, 1.0, 0.8, false},
+      {"tiny_planet_thickest", kMinBottomRadiusM, kMaxThicknessM, 1.0, 0.8, true},
+      {"huge_planet", kMaxBottomRadiusM, kEarthH, 1.0, 0.8, false},
+      {"huge_planet_thinnest", kMaxBottomRadiusM, kMinThicknessM, 1.0, 0.8, true},
+      {"huge_planet_thickest", kMaxBottomRadiusM, kMaxThicknessM, 1.0, 0.8, false},
+      // Combinations of the extremes.
+      {"tiny_thickest_dense_forward", kMinBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxMieG,
+       true},
+      {"tiny_thinnest_sparse_backward", kMinBottomRadiusM, kMinThicknessM, kMinDensityScale,
+       kMinMieG, false},
+      {"huge_thinnest_dense_backward", kMaxBottomRadiusM, kMinThicknessM, kMaxDensityScale,
+       kMinMieG, true},
+      {"huge_thickest_dense_forward", kMaxBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxMieG,
+       false},
+      {"huge_thickest_sparse", kMaxBottomRadiusM, kMaxThicknessM, kMinDensityScale, 0.8, false},
+  };
+  return corners;
+}
+
+std::vector<const AtmosphereCorner*> selected_corners() {
+  std::vector<const AtmosphereCorner*> out;
+  for (const AtmosphereCorner& c : atmosphere_corners()) {
+    if (stress_scale().full || c.quick) out.push_back(&c);
+  }
+  return out;
+}
+
+std::string known_envelope_gap(const AtmosphereCorner& corner) {
+  // The shaders hold the planet's and the top's radii as floats (their spacing
+  // is 2^-23 of the radius: 8 m at 1e8 m); the thickness is their difference.
+  // Where the two round to the same float, the atmosphere has no thickness
+  // and the transmittance table's mapping divides by zero (NaN everywhere).
+  const float bottom = static_cast<float>(corner.bottom_radius_m);
+  const float top = static_cast<float>(corner.bottom_radius_m + corner.thickness_m);
+  const double float_thickness = static_cast<double>(top) - static_cast<double>(bottom);
+  if (std::abs(float_thickness - corner.thickness_m) > 0.5 * corner.thickness_m) {
+    return "the float radii of the shaders give this atmosphere a thickness of " +
+           std::to_string(float_thickness) + " m instead of " + std::to_string(corner.thickness_m) +
+           " m (NaN: the table mapping divides by 0); the envelope must bound the thickness "
+           "below by the radius's float spacing (hardening-envelope)";
+  }
+  return {};
+}
+
+AtmosphereParams make_params(const AtmosphereCorner& corner) {
+  AtmosphereParams p = earth_preset();
+  p.bottom_radius_m = corner.bottom_radius_m;
+  p.top_radius_m = corner.bottom_radius_m + corner.thickness_m;
+  const double s = corner.density_scale;
+  p.rayleigh->scattering_per_m = p.rayleigh->scattering_per_m.scaled(s);
+  p.mie->scattering_per_m = p.mie->scattering_per_m.scaled(s);
+  p.mie->extinction_per_m = p.mie->extinction_per_m.scaled(s);
+  p.mie->g = corner.mie_g;
+  p.ozone->absorption_per_m = p.ozone->absorption_per_m.scaled(s);
+  return p;
+}
+
+std::vector<AltitudeCorner> altitude_corners(const AtmosphereCorner& corner) {
+  const double h = corner.thickness_m;
+  return {{"ground", 0.0},
+          {"inside", 0.5 * h},
+          {"top", h},
+          {"above_top", 1.5 * h},
+          {"far_above", 100.0 * (corner.bottom_radius_m + h)},
+          {"highest", kMaxCameraAltitudeM}};
+}
+
+namespace {
+
+// x and its float neighbours, clamped to [-1, 1].
+void add_with_neighbours(std::vector<float>& out, double x) {
+  const float f = static_cast<float>(x);
+  for (float v : {std::nextafter(f, -2.0f), f, std::nextafter(f, 2.0f)}) {
+    out.push_back(std::fmax(-1.0f, std::fmin(1.0f, v)));
+  }
+}
+
+// The zenith cosine of the ray from r tangent to the sphere of radius R <= r:
+// -sqrt(1 - (R / r)^2), as (r - R)(r + R) so that it keeps its digits.
+double tangent_cosine(double big_r, double r) {
+  return -std::sqrt(std::fmax((r - big_r) * (r + big_r), 0.0)) / r;
+}
+
+}  // namespace
+
+std::vector<float> grazing_cosines(double bottom_radius_m, double top_radius_m, double r_m) {
+  std::vector<float> mu;
+  add_with_neighbours(mu, 0.0);
+  add_with_neighbours(mu, tangent_cosine(bottom_radius_m, r_m));
+  if (r_m > top_radius_m) add_with_neighbours(mu, tangent_cosine(top_radius_m, r_m));
+  return mu;
+}
+
+std::vector<float> corner_cosines(double bottom_radius_m, double top_radius_m, double r_m,
+                                  int grid) {
+  std::vector<float> mu = grazing_cosines(bottom_radius_m, top_radius_m, r_m);
+  mu.push_back(-1.0f);
+  mu.push_back(1.0f);
+  mu.push_back(std::nextafter(-1.0f, 0.0f));
+  mu.push_back(std::nextafter(1.0f, 0.0f));
+  for (int i = 0; i <= grid; ++i) {
+    mu.push_back(static_cast<float>(-1.0 + 2.0 * i / grid));
+  }
+  return mu;
+}
+
+std::vector<float> corner_azimuths(int grid) {
+  std::vector<float> phi = {0.0f, static_cast<float>(kPi / 2), static_cast<float>(kPi)};
+  for (int i = 0; i < grid; ++i) phi.push_back(static_cast<float>(kPi * (i + 0.5) / grid));
+  return phi;
+}
+
+}  // namespace atmosphere::stress

@@ -1,0 +1,74 @@
+// The stress suite's corners: the one table of atmospheres, camera altitudes
+// and view / sun directions at and around the edges of the documented stability
+// envelope (docs/stability.md), shared by the CPU and GPU stress tests and by
+// their quick and full variants.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "atmosphere/params.h"
+
+namespace atmosphere::stress {
+
+// The documented envelope of docs/stability.md (agreed for issue 11). Every
+// value inside it must render finite; the corners below sit on its edges.
+// (To be pointed at the library's constants once validation defines them.)
+constexpr double kMinBottomRadiusM = 1e3;
+constexpr double kMaxBottomRadiusM = 1e8;
+constexpr double kMinThicknessM = 1.0;
+constexpr double kMaxThicknessM = 1e7;
+constexpr double kMinDensityScale = 1e-3;  // earth's media's coefficients scaled by this
+constexpr double kMaxDensityScale = 1e3;
+constexpr double kMinMieG = -0.99;
+constexpr double kMaxMieG = 0.99;
+constexpr double kMaxCameraAltitudeM = 1e9;
+
+// An atmosphere: earth_preset()'s media (its profiles unchanged) around a planet
+// of `bottom_radius_m`, `thickness_m` thick, every coefficient times
+// `density_scale`, with the aerosols' asymmetry `mie_g`.
+struct AtmosphereCorner {
+  std::string name;
+  double bottom_radius_m;
+  double thickness_m;
+  double density_scale;
+  double mie_g;
+  bool quick;  // also in the quick subset
+};
+
+const std::vector<AtmosphereCorner>& atmosphere_corners();
+// The corners of the quick subset, or all of them in the full suite.
+std::vector<const AtmosphereCorner*> selected_corners();
+
+// Why a corner inside the agreed envelope cannot render today, pending a fix
+// of the envelope (hardening-envelope's validation); empty if it can. The
+// tests GTEST_SKIP such a corner with this reason.
+std::string known_envelope_gap(const AtmosphereCorner& corner);
+AtmosphereParams make_params(const AtmosphereCorner& corner);
+
+// Camera altitudes (m above the ground) for an atmosphere: exactly on the
+// ground, inside, exactly at the top boundary, just above it, well above it
+// and the envelope's highest.
+struct AltitudeCorner {
+  std::string name;
+  double altitude_m;
+};
+std::vector<AltitudeCorner> altitude_corners(const AtmosphereCorner& corner);
+
+// The zenith cosines a camera at radius r (m) is tested with, view or sun: the
+// nadir (-1) and the zenith (1), exactly horizontal (0) and its float
+// neighbours, tangent to the ground (the horizon) and tangent to the top
+// boundary (from above it) with their float neighbours, and `grid` + 1
+// uniformly spaced cosines over [-1, 1].
+std::vector<float> corner_cosines(double bottom_radius_m, double top_radius_m, double r_m,
+                                  int grid);
+
+// The grazing ones of those only: the horizon and the top tangent (where the
+// camera sees one) and their float neighbours, and 0 with its neighbours.
+std::vector<float> grazing_cosines(double bottom_radius_m, double top_radius_m, double r_m);
+
+// Azimuths of the sun from the view direction (rad): toward it, across, away,
+// and `grid` more.
+std::vector<float> corner_azimuths(int grid);
+
+}  // namespace atmosphere::stress
