@@ -14,7 +14,10 @@ function(atmosphere_stress_test name part scale labels)
   add_executable(${name} $<TARGET_OBJECTS:atmosphere_stress_${part}> stress_scale_${scale}.cpp)
   target_link_libraries(${name} PRIVATE atmosphere_test_support GTest::gtest_main)
   atmosphere_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}" TIMEOUT 900)
+  # The quick and full executables run the same tests: the prefix keeps their
+  # ctest names apart.
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${labels}" TIMEOUT 900)
 endfunction()
 
 atmosphere_stress_test(test_stress_quick cpu quick cpu)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "stress/stress_corners.h"
@@ -13,6 +14,9 @@
 namespace atmosphere::stress {
 
 class StressCorner : public ::testing::TestWithParam<const AtmosphereCorner*> {};
+
+// Names the corner in ctest's listing (instead of the pointer's address).
+inline void PrintTo(const AtmosphereCorner* corner, std::ostream* os) { *os << corner->name; }
 
 inline std::string corner_test_name(const ::testing::TestParamInfo<const AtmosphereCorner*>& p) {
   return p.param->name;

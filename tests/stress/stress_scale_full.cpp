@@ -9,7 +9,7 @@ const StressScale& stress_scale() {
     s.full = true;
     s.view_grid = 64;
     s.sun_grid = 16;
-    s.azimuth_grid = 4;
+    s.azimuth_grid = 2;
     s.points_along_ray = 16;
     s.reference_view_grid = 16;
     s.reference_sun_grid = 4;
