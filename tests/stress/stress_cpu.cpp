@@ -452,12 +452,12 @@ TEST_P(StressCorner, FloatGrazingRaysAgainstDouble) {
 // with the 32 view nodes here, on a 1 km planet under a 1e7 m atmosphere the
 // first node interval of a horizontal ray is kilometres long against the
 // aerosols' 1.2 km scale height. Regression guards at the measured worst of
-// the full suite (printed), rounded up: the absolute rise of T, the relative
-// fall of the column.
-// Thin shells: rise 2.4e-4 (earth, from the ground, mu 0.25), column never
-// fell (asserted exactly); thick: rise 0.106 (tiny_planet_thickest looking
-// down from inside), fall 5.7e-3.
-double reference_rise_guard(const AtmosphereCorner& c) { return thin_shell(c) ? 3e-4 : 0.11; }
+// the quick and the full suite (printed; their points along a ray differ),
+// rounded up: the absolute rise of T, the relative fall of the column. Thin
+// shells: rise 2.4e-4 (earth, from the ground, mu 0.25), the column never
+// fell (asserted exactly); thick: rise 0.152 (quick; 0.106 full:
+// tiny_planet_thickest looking down from inside), fall 5.7e-3.
+double reference_rise_guard(const AtmosphereCorner& c) { return thin_shell(c) ? 3e-4 : 0.16; }
 double column_fall_guard(const AtmosphereCorner& c) { return thin_shell(c) ? 0.0 : 6e-3; }
 
 // The double reference over the same corners (fewer directions: each ray

@@ -19,10 +19,11 @@ struct StressScale {
   int reference_view_grid = 4;
   int reference_sun_grid = 1;
   int reference_points_along_ray = 4;
-  // GPU: the frames' size and the sun elevations per corner beyond the
-  // zenith, nadir and horizon.
+  // GPU: the equirect frames' size: an odd height puts the middle row's
+  // pixel centres on the horizon (elevation pi/2 - pi (j + 0.5) / h = 0 within
+  // float rounding), the top and bottom rows next to the zenith and the nadir.
   int frame_width = 32;
-  int frame_height = 18;
+  int frame_height = 17;
   bool every_gpu_corner = false;  // every altitude and sun (else a subset)
 };
 
