@@ -135,6 +135,45 @@ std::optional<double> table_rise_guard(const AtmosphereCorner& c) {
 // seen from 1e9 m) rounded up.
 double march_rise_guard(const AtmosphereCorner& c) { return thin_shell(c) ? 0.0 : 7e-2; }
 
+// The float rays of a corner: every camera altitude, view cosine, sun cosine
+// and sun azimuth of the corner table (with the scale's grids).
+std::uint64_t float_ray_count(const AtmosphereCorner& corner) {
+  const StressScale& scale = stress_scale();
+  const double top = corner.bottom_radius_m + corner.thickness_m;
+  std::uint64_t rays = 0;
+  for (const AltitudeCorner& alt : altitude_corners(corner)) {
+    const double r = corner.bottom_radius_m + alt.altitude_m;
+    rays += corner_cosines(corner.bottom_radius_m, top, r, scale.view_grid).size() *
+            corner_cosines(corner.bottom_radius_m, top, r, scale.sun_grid).size() *
+            corner_azimuths(scale.azimuth_grid).size();
+  }
+  return rays;
+}
+
+// The split between the quick subset and the full suite: the full suite runs
+// at least a million float rays (issue 11) over the corners it renders; the
+// quick one stays a few seconds (under 100,000).
+TEST(StressScale, FloatRayCounts) {
+  std::uint64_t rays = 0;
+  for (const AtmosphereCorner* corner : selected_corners()) {
+    if (known_envelope_gap(*corner).empty()) rays += float_ray_count(*corner);
+  }
+  std::printf("float rays in this suite: %llu\n", static_cast<unsigned long long>(rays));
+  if (stress_scale().full) {
+    EXPECT_GE(rays, 1000000u);
+  } else {
+    EXPECT_LT(rays, 100000u);
+  }
+}
+
+// Every ray of a corner through the float shader maths: the sky pass's
+// radiance (get_sky_radiance, from any camera, above the atmosphere too);
+// then, from where the ray enters the atmosphere, the ray/sphere distances,
+// the table's transmittance to the boundary and to the sun, the table's
+// transmittance from the camera to points along the ray (in [0, 1],
+// non-increasing), the direct single-scattering integral, and the
+// composite's march to three scene points along the ray (in-scattering
+// non-negative, T in [0, 1] and non-increasing).
 TEST_P(StressCorner, FloatRaysFiniteNonNegativeMonotonic) {
   ATMOSPHERE_STRESS_CORNER(corner);
   const StressScale& scale = stress_scale();
@@ -245,6 +284,7 @@ TEST_P(StressCorner, FloatRaysFiniteNonNegativeMonotonic) {
   std::printf("float rays: %llu (%llu points along them), %llu checks, %.1f s\n",
               static_cast<unsigned long long>(rays), static_cast<unsigned long long>(points),
               static_cast<unsigned long long>(f.checks()), seconds);
+  EXPECT_EQ(rays, float_ray_count(*corner));  // what FloatRayCounts counts
   std::printf("worst rise of T along a ray: table %.3e (%s), march %.3e (%s)\n", table_rise.value,
               table_rise.where.c_str(), march_rise.value, march_rise.where.c_str());
   EXPECT_EQ(f.failures(), 0u) << f.report();
