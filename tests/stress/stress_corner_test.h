@@ -22,10 +22,7 @@ inline std::string corner_test_name(const ::testing::TestParamInfo<const Atmosph
   return p.param->name;
 }
 
-// The corner of the running test; skips it (from the test body) when the
-// envelope does not yet cover it.
-#define ATMOSPHERE_STRESS_CORNER(corner)       \
-  const AtmosphereCorner* corner = GetParam(); \
-  if (const std::string gap = known_envelope_gap(*corner); !gap.empty()) GTEST_SKIP() << gap
+// The corner of the running test.
+#define ATMOSPHERE_STRESS_CORNER(corner) const AtmosphereCorner* corner = GetParam()
 
 }  // namespace atmosphere::stress

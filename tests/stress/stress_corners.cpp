@@ -14,25 +14,27 @@ const std::vector<AtmosphereCorner>& atmosphere_corners() {
       {"earth", kEarthR, kEarthH, 1.0, 0.8, true},
       {"earth_sparse", kEarthR, kEarthH, kMinDensityScale, 0.8, true},
       {"earth_dense", kEarthR, kEarthH, kMaxDensityScale, 0.8, true},
-      {"earth_g_backward", kEarthR, kEarthH, 1.0, kMinMieG, false},
-      {"earth_g_forward", kEarthR, kEarthH, 1.0, kMaxMieG, true},
+      {"earth_g_backward", kEarthR, kEarthH, 1.0, -kMaxAbsG, false},
+      {"earth_g_forward", kEarthR, kEarthH, 1.0, kMaxAbsG, true},
       {"earth_g_zero", kEarthR, kEarthH, 1.0, 0.0, false},
-      {"earth_thinnest", kEarthR, kMinThicknessM, 1.0, 0.8, false},
+      {"earth_thinnest", kEarthR, thinnest_atmosphere_m(kEarthR), 1.0, 0.8, false},
       {"earth_thickest", kEarthR, kMaxThicknessM, 1.0, 0.8, false},
       {"tiny_planet", kMinBottomRadiusM, kEarthH, 1.0, 0.8, false},
-      {"tiny_planet_thinnest", kMinBottomRadiusM, kMinThicknessM, 1.0, 0.8, false},
+      {"tiny_planet_thinnest", kMinBottomRadiusM, thinnest_atmosphere_m(kMinBottomRadiusM), 1.0,
+       0.8, false},
       {"tiny_planet_thickest", kMinBottomRadiusM, kMaxThicknessM, 1.0, 0.8, true},
       {"huge_planet", kMaxBottomRadiusM, kEarthH, 1.0, 0.8, false},
-      {"huge_planet_thinnest", kMaxBottomRadiusM, kMinThicknessM, 1.0, 0.8, true},
+      {"huge_planet_thinnest", kMaxBottomRadiusM, thinnest_atmosphere_m(kMaxBottomRadiusM), 1.0,
+       0.8, true},
       {"huge_planet_thickest", kMaxBottomRadiusM, kMaxThicknessM, 1.0, 0.8, false},
       // Combinations of the extremes.
-      {"tiny_thickest_dense_forward", kMinBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxMieG,
+      {"tiny_thickest_dense_forward", kMinBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxAbsG,
        true},
-      {"tiny_thinnest_sparse_backward", kMinBottomRadiusM, kMinThicknessM, kMinDensityScale,
-       kMinMieG, false},
-      {"huge_thinnest_dense_backward", kMaxBottomRadiusM, kMinThicknessM, kMaxDensityScale,
-       kMinMieG, true},
-      {"huge_thickest_dense_forward", kMaxBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxMieG,
+      {"tiny_thinnest_sparse_backward", kMinBottomRadiusM, thinnest_atmosphere_m(kMinBottomRadiusM),
+       kMinDensityScale, -kMaxAbsG, false},
+      {"huge_thinnest_dense_backward", kMaxBottomRadiusM, thinnest_atmosphere_m(kMaxBottomRadiusM),
+       kMaxDensityScale, -kMaxAbsG, true},
+      {"huge_thickest_dense_forward", kMaxBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxAbsG,
        false},
       {"huge_thickest_sparse", kMaxBottomRadiusM, kMaxThicknessM, kMinDensityScale, 0.8, false},
   };
@@ -47,21 +49,10 @@ std::vector<const AtmosphereCorner*> selected_corners() {
   return out;
 }
 
-std::string known_envelope_gap(const AtmosphereCorner& corner) {
-  // The shaders hold the planet's and the top's radii as floats (their spacing
-  // is 2^-23 of the radius: 8 m at 1e8 m); the thickness is their difference.
-  // Where the two round to the same float, the atmosphere has no thickness
-  // and the transmittance table's mapping divides by zero (NaN everywhere).
-  const float bottom = static_cast<float>(corner.bottom_radius_m);
-  const float top = static_cast<float>(corner.bottom_radius_m + corner.thickness_m);
-  const double float_thickness = static_cast<double>(top) - static_cast<double>(bottom);
-  if (std::abs(float_thickness - corner.thickness_m) > 0.5 * corner.thickness_m) {
-    return "the float radii of the shaders give this atmosphere a thickness of " +
-           std::to_string(float_thickness) + " m instead of " + std::to_string(corner.thickness_m) +
-           " m (NaN: the table mapping divides by 0); the envelope must bound the thickness "
-           "below by the radius's float spacing (hardening-envelope)";
-  }
-  return {};
+double thinnest_atmosphere_m(double bottom_radius_m) {
+  const float radius = static_cast<float>(bottom_radius_m);
+  const double spacing = static_cast<double>(std::nextafter(radius, 2.0f * radius) - radius);
+  return std::fmax(kMinThicknessM, 3.0 * spacing);
 }
 
 AtmosphereParams make_params(const AtmosphereCorner& corner) {

@@ -7,22 +7,23 @@
 #include <string>
 #include <vector>
 
+#include "atmosphere/envelope.h"
 #include "atmosphere/params.h"
 
 namespace atmosphere::stress {
 
-// The documented envelope of docs/stability.md (agreed for issue 11). Every
-// value inside it must render finite; the corners below sit on its edges.
-// (To be pointed at the library's constants once validation defines them.)
-constexpr double kMinBottomRadiusM = 1e3;
-constexpr double kMaxBottomRadiusM = 1e8;
-constexpr double kMinThicknessM = 1.0;
-constexpr double kMaxThicknessM = 1e7;
-constexpr double kMinDensityScale = 1e-3;  // earth's media's coefficients scaled by this
+// The envelope's edges (atmosphere/envelope.h, docs/stability.md): every value
+// inside it must render finite; the corners below sit on its edges.
+using envelope::kMaxAbsG;
+using envelope::kMaxBottomRadiusM;
+using envelope::kMaxCameraAltitudeM;
+using envelope::kMaxThicknessM;
+using envelope::kMinBottomRadiusM;
+using envelope::kMinThicknessM;
+// Earth's media scaled by these must be inside (the envelope's density bound,
+// kMaxOpticalDepth, allows far more; docs/stability.md).
+constexpr double kMinDensityScale = 1e-3;
 constexpr double kMaxDensityScale = 1e3;
-constexpr double kMinMieG = -0.99;
-constexpr double kMaxMieG = 0.99;
-constexpr double kMaxCameraAltitudeM = 1e9;
 
 // An atmosphere: earth_preset()'s media (its profiles unchanged) around a planet
 // of `bottom_radius_m`, `thickness_m` thick, every coefficient times
@@ -40,10 +41,12 @@ const std::vector<AtmosphereCorner>& atmosphere_corners();
 // The corners of the quick subset, or all of them in the full suite.
 std::vector<const AtmosphereCorner*> selected_corners();
 
-// Why a corner inside the agreed envelope cannot render today, pending a fix
-// of the envelope (hardening-envelope's validation); empty if it can. The
-// tests GTEST_SKIP such a corner with this reason.
-std::string known_envelope_gap(const AtmosphereCorner& corner);
+// The thinnest atmosphere the envelope accepts on a planet of `bottom_radius_m`:
+// kMinThicknessM, or where the float radii cannot resolve that, three float
+// spacings of the radius (validate() accepts a thickness within half of its
+// float value; docs/stability.md). StressCorners.AreInsideTheEnvelope checks
+// that every corner passes validate().
+double thinnest_atmosphere_m(double bottom_radius_m);
 AtmosphereParams make_params(const AtmosphereCorner& corner);
 
 // Camera altitudes (m above the ground) for an atmosphere: exactly on the

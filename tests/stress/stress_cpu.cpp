@@ -150,13 +150,30 @@ std::uint64_t float_ray_count(const AtmosphereCorner& corner) {
   return rays;
 }
 
+// Every corner is inside the envelope validate() enforces (so what the suite
+// renders is what a user may ask for), and the thinnest atmosphere on the
+// largest planet is the thinnest there: 1 m is rejected, since its float radii
+// are one float apart.
+TEST(StressCorners, AreInsideTheEnvelope) {
+  for (const AtmosphereCorner& corner : atmosphere_corners()) {
+    const Status status = validate(make_params(corner));
+    EXPECT_TRUE(status.ok()) << corner.name << ": " << status.message();
+  }
+  AtmosphereCorner too_thin = atmosphere_corners().front();
+  too_thin.bottom_radius_m = kMaxBottomRadiusM;
+  too_thin.thickness_m = kMinThicknessM;
+  EXPECT_FALSE(validate(make_params(too_thin)).ok());
+  EXPECT_EQ(thinnest_atmosphere_m(kMaxBottomRadiusM), 24.0);  // 3 float spacings of 8 m
+  EXPECT_EQ(thinnest_atmosphere_m(6360e3), kMinThicknessM);
+}
+
 // The split between the quick subset and the full suite: the full suite runs
 // at least a million float rays (issue 11) over the corners it renders; the
 // quick one stays a few seconds (under 100,000).
 TEST(StressScale, FloatRayCounts) {
   std::uint64_t rays = 0;
   for (const AtmosphereCorner* corner : selected_corners()) {
-    if (known_envelope_gap(*corner).empty()) rays += float_ray_count(*corner);
+    rays += float_ray_count(*corner);
   }
   std::printf("float rays in this suite: %llu\n", static_cast<unsigned long long>(rays));
   if (stress_scale().full) {

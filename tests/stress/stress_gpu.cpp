@@ -155,7 +155,6 @@ TEST(StressGpu, FramesAtEveryCornerFiniteNonNegative) {
   int frames = 0;
   int corners = 0;
   for (const AtmosphereCorner* corner : selected_corners()) {
-    if (!known_envelope_gap(*corner).empty()) continue;  // StressGpu.KnownEnvelopeGaps
     check_corner(*corner, f, frames);
     ++corners;
   }
@@ -165,18 +164,6 @@ TEST(StressGpu, FramesAtEveryCornerFiniteNonNegative) {
               stress_scale().frame_width, stress_scale().frame_height,
               static_cast<unsigned long long>(f.checks()), seconds);
   EXPECT_EQ(f.failures(), 0u) << f.report();
-}
-
-// The corners inside the agreed envelope that cannot render today
-// (known_envelope_gap): skipped, naming each and why, until the envelope's
-// fix lands.
-TEST(StressGpu, KnownEnvelopeGaps) {
-  std::string gaps;
-  for (const AtmosphereCorner* corner : selected_corners()) {
-    const std::string gap = known_envelope_gap(*corner);
-    if (!gap.empty()) gaps += "\n  " + corner->name + ": " + gap;
-  }
-  if (!gaps.empty()) GTEST_SKIP() << "corners not rendered:" << gaps;
 }
 
 }  // namespace
