@@ -3,21 +3,31 @@
 // load_fog_file), defaults, every class of error (unknown key, wrong type,
 // malformed text with line and column, missing required key, duplicate key,
 // invalid value), the round trip, and the preset files and documentation example
-// that must equal the presets.
+// that must equal the presets. Hostile input (text_input.h's limits): nesting at
+// any depth, files over the size limit and endless ones (/dev/zero, a FIFO),
+// huge keys, values and numbers, whose messages stay short.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "atmosphere/params.h"
 #include "atmosphere/spectral_data.h"
+#include "atmosphere/text_input.h"
 #include "support/message_lines.h"
 
 namespace atmosphere {
@@ -910,6 +920,241 @@ TEST(ParamsJsonFiles, ErrorsInAFileNameTheFile) {
   const Result<AtmosphereParams> r = load_params_file(path);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.message().rfind(path + ": sun_angular_radius_rad = 2", 0), 0u) << r.message();
+}
+
+// --- Hostile input ---------------------------------------------------------------
+
+std::string preset_text(const std::string& name) {
+  std::ifstream in(kSourceDir + "/presets/" + name, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// earth.json with the value of "bottom_radius_m" replaced by `value`.
+std::string earth_with_radius(const std::string& value) {
+  std::string text = preset_text("earth.json");
+  const std::string key = "\"bottom_radius_m\": ";
+  const size_t at = text.find(key);
+  const size_t end = text.find(',', at);
+  return text.substr(0, at + key.size()) + value + text.substr(end);
+}
+
+// earth.json with one more top-level key.
+std::string earth_with_key(const std::string& key) {
+  std::string text = preset_text("earth.json");
+  return "{\"" + key + "\": 1," + text.substr(text.find('{') + 1);
+}
+
+std::string nested_array(size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+
+size_t longest_line(const std::string& message) {
+  size_t longest = 0;
+  for (const auto& line : lines_of(message)) longest = std::max(longest, line.size());
+  return longest;
+}
+
+// The message of parsing `text` (which must fail); prints the time it took (no
+// timed assertion: the work is linear by construction).
+std::string params_error(const std::string& text, const std::string& what) {
+  const auto start = std::chrono::steady_clock::now();
+  const Result<AtmosphereParams> r = params_from_json(text, "test.json");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << what << " (" << text.size() << " bytes): " << s << " s\n";
+  EXPECT_FALSE(r.ok()) << what;
+  return r.ok() ? std::string() : r.message();
+}
+
+TEST(ParamsJsonHostile, NestingDeeperThanTheLimitIsAnErrorAtAnyDepth) {
+  const std::string limit =
+      "nested too deeply (limit " + std::to_string(kMaxJsonNestingDepth) + ")";
+  for (size_t depth : {size_t{10000}, size_t{1000000}}) {
+    const std::string text = earth_with_radius(nested_array(depth));
+    const std::string message = params_error(text, std::to_string(depth) + " deep");
+    // The top-level object is the first level: the array opened at level
+    // limit + 1 is the (limit)th '[' on line 2, after `  "bottom_radius_m": `.
+    const std::string column = std::to_string(22 + kMaxJsonNestingDepth - 1);
+    EXPECT_EQ(message, "test.json: arrays and objects " + limit + " at line 2, column " + column)
+        << message.substr(0, 300);
+
+    const Status syntax = check_json_syntax(text, "spec.json");
+    EXPECT_NE(syntax.message().find(limit), std::string::npos) << syntax.message().substr(0, 300);
+
+    const std::string fog = "{\"mode\": \"exp\", \"density_per_m\": " + nested_array(depth) +
+                            ", \"colour\": [1, 1, 1]}";
+    const Result<FogParams> f = fog_from_json(fog, "fog.json");
+    ASSERT_FALSE(f.ok());
+    EXPECT_NE(f.message().find(limit), std::string::npos) << f.message().substr(0, 300);
+  }
+}
+
+TEST(ParamsJsonHostile, NestingAtTheLimitIsAccepted) {
+  // The top-level array is level 1.
+  const size_t limit = static_cast<size_t>(kMaxJsonNestingDepth);
+  EXPECT_TRUE(check_json_syntax(nested_array(limit), "a.json").ok());
+  EXPECT_FALSE(check_json_syntax(nested_array(limit + 1), "a.json").ok());
+  // Strings are skipped when the place is located: a bracket in a key (and an
+  // escaped quote) does not count.
+  std::string objects = "{\"k[\\\"\": ";
+  for (size_t i = 1; i < limit; ++i) objects += "{\"a\": ";
+  objects += "{}" + std::string(limit, '}');
+  const Status s = check_json_syntax(objects, "o.json");
+  ASSERT_FALSE(s.ok());  // limit + 1 levels of objects
+  // The top object, then limit - 1 of `{"a": ` (6 characters) after
+  // `{"k[\"": ` (9): the last `{}` opens level limit + 1.
+  EXPECT_EQ(s.message(), "o.json: arrays and objects nested too deeply (limit " +
+                             std::to_string(limit) + ") at line 1, column " +
+                             std::to_string(10 + 6 * (limit - 1)));
+}
+
+TEST(ParamsJsonHostile, HugeUnknownKeyIsQuotedShortAndNotCompared) {
+  const std::string short_message = params_error(earth_with_key("x"), "short unknown key");
+  const std::string key(10 << 20, 'k');
+  const std::string message = params_error(earth_with_key(key), "10 MB unknown key");
+  // The key appears twice (its path and the quote), each an excerpt at most
+  // kMaxExcerptChars long where "x" was 1.
+  EXPECT_LE(longest_line(message), longest_line(short_message) + 2 * (kMaxExcerptChars - 1));
+  EXPECT_TRUE(has_line_with_all(message, {"unknown key \"" + excerpt(key) + "\"", "valid keys"}));
+  EXPECT_EQ(message.find("did you mean"), std::string::npos);
+  // A typo still gets its suggestion.
+  EXPECT_NE(params_error(earth_with_key("bottom_radius"), "typo").find("did you mean"),
+            std::string::npos);
+}
+
+TEST(ParamsJsonHostile, HugeValuesAreQuotedShort) {
+  // A 15 MB top-level array, a 10 MB string where a number belongs, a 10 MB
+  // profile type, a 10 MB string with a control character at its end (the
+  // parser's "last read" quote), and a number of a million digits.
+  std::string array = "[0";
+  while (array.size() < (15u << 20)) array += ",0";
+  array += "]";
+  const std::string big(10 << 20, 'v');
+  std::string profile = preset_text("earth.json");
+  const std::string exponential = "\"exponential\"";
+  profile.replace(profile.find(exponential), exponential.size(), "\"" + big + "\"");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"a 15 MB top-level array", array},
+      {"a 10 MB string for a number", earth_with_radius("\"" + big + "\"")},
+      {"a 10 MB profile type", profile},
+      {"a 10 MB string with a control character", earth_with_radius("\"" + big + "\n\"")},
+      {"a million-digit integer", earth_with_radius(std::string(1000000, '7'))},
+  };
+  for (const auto& [what, text] : cases) {
+    const std::string message = params_error(text, what);
+    // The longest fixed text of these lines is under 250 characters (the
+    // profile types' list); the source, one path and one excerpt come on top.
+    EXPECT_LE(longest_line(message), 250 + kMaxExcerptChars)
+        << what << ": " << message.substr(0, 400);
+    EXPECT_LE(message.size(), 1000u) << what;
+  }
+}
+
+TEST(ParamsJsonHostile, ExcerptsAreShortAndValuesStayCompact) {
+  EXPECT_EQ(excerpt("short"), "short");
+  const std::string long_text(1000, 'a');
+  EXPECT_EQ(excerpt(long_text), std::string(kMaxExcerptChars - 3, 'a') + "...");
+  EXPECT_EQ(excerpt(std::string(kMaxExcerptChars, 'b')), std::string(kMaxExcerptChars, 'b'));
+  // A code point is never split; control characters are escaped.
+  std::string accents;
+  for (int i = 0; i < 100; ++i) accents += "\xc3\xa9";  // U+00E9
+  const std::string cut = excerpt(accents);
+  EXPECT_EQ(cut.size(), 2 * (kMaxExcerptChars - 3) + 3);
+  EXPECT_EQ(excerpt("a\nb\x01"), "a\\nb\\u0001");
+  // Small values as nlohmann writes them; a large one cut without being written.
+  const nlohmann::ordered_json small = nlohmann::ordered_json::parse(R"({"a": [1, 2.5, "x\n"]})");
+  EXPECT_EQ(json_excerpt(small), small.dump());
+  nlohmann::json big = nlohmann::json::array();
+  for (int i = 0; i < 100000; ++i) big.push_back(i);
+  EXPECT_EQ(json_excerpt(big), big.dump().substr(0, kMaxExcerptChars - 3) + "...");
+}
+
+// A scratch file under the test output directory.
+std::string scratch_path(const std::string& name) {
+  const std::string dir = std::string(ATMOSPHERE_TEST_OUTPUT_DIR) + "/params_json_hostile";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+const std::string kLimitText =
+    "larger than the limit of 16 MiB (16777216 bytes) for a parameter file";
+
+TEST(ParamsJsonHostile, FileOverTheSizeLimitIsRefused) {
+  ASSERT_EQ(kMaxParameterFileBytes, size_t{16} << 20);
+  const std::string text = preset_text("earth.json");
+  const std::string at_limit = scratch_path("at_limit.json");
+  {
+    std::ofstream out(at_limit, std::ios::binary);
+    out << text << std::string(kMaxParameterFileBytes - text.size(), ' ');
+  }
+  const Result<AtmosphereParams> ok = load_params_file(at_limit);
+  EXPECT_TRUE(ok.ok()) << ok.message();
+  const std::string over = scratch_path("over_limit.json");
+  {
+    std::ofstream out(over, std::ios::binary);
+    out << text << std::string(kMaxParameterFileBytes + 1 - text.size(), ' ');
+  }
+  const Result<AtmosphereParams> r = load_params_file(over);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(), "cannot read parameter file \"" + over + "\": " + kLimitText +
+                             " (it has 16777217 bytes)");
+  const Result<FogParams> f = load_fog_file(over);
+  ASSERT_FALSE(f.ok());
+  EXPECT_EQ(f.message(), r.message());
+}
+
+TEST(ParamsJsonHostile, EndlessFilesAreReadUpToTheLimit) {
+  // /dev/zero has no end: the read stops after the limit.
+  const Result<AtmosphereParams> zero = load_params_file("/dev/zero");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(
+      zero.message().find("cannot read parameter file \"/dev/zero\": " + kLimitText + " (read "),
+      std::string::npos)
+      << zero.message();
+  EXPECT_NE(zero.message().find("bytes before stopping)"), std::string::npos) << zero.message();
+
+  // A FIFO fed more than the limit by a writer that would go on: the reader
+  // stops, the writer sees the pipe closed.
+  const std::string fifo = scratch_path("endless.fifo");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::signal(SIGPIPE, SIG_IGN);
+  size_t written = 0;
+  std::thread writer([&] {
+    FILE* f = std::fopen(fifo.c_str(), "wb");
+    if (f == nullptr) return;
+    const std::string chunk(1 << 16, ' ');
+    while (written < 4 * kMaxParameterFileBytes &&
+           std::fwrite(chunk.data(), 1, chunk.size(), f) == chunk.size()) {
+      written += chunk.size();
+    }
+    std::fclose(f);
+  });
+  const Result<AtmosphereParams> r = load_params_file(fifo);
+  writer.join();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find(kLimitText + " (read "), std::string::npos) << r.message();
+  EXPECT_LT(written, 2 * kMaxParameterFileBytes);  // the writer was stopped, not drained
+
+  // A FIFO with a valid document is read to its end.
+  std::thread small_writer([&] {
+    std::ofstream out(fifo, std::ios::binary);
+    out << preset_text("earth.json");
+  });
+  const Result<AtmosphereParams> p = load_params_file(fifo);
+  small_writer.join();
+  EXPECT_TRUE(p.ok()) << p.message();
+  std::filesystem::remove(fifo);
+}
+
+TEST(ParamsJsonHostile, PermissionDeniedKeepsItsMessage) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads a file without permissions";
+  const std::string path = scratch_path("unreadable.json");
+  { std::ofstream(path) << preset_text("earth.json"); }
+  ::chmod(path.c_str(), 0);
+  const Result<AtmosphereParams> r = load_params_file(path);
+  ::chmod(path.c_str(), 0600);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.message(), "cannot read parameter file \"" + path + "\": Permission denied");
 }
 
 }  // namespace

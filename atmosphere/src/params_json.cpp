@@ -7,10 +7,6 @@
 // is converted to AtmosphereParams and then checked by validate(). nlohmann's
 // exceptions are caught here and never leave the library.
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -18,6 +14,7 @@
 #include <vector>
 
 #include "atmosphere/params.h"
+#include "atmosphere/text_input.h"
 #include "params_internal.h"
 
 namespace atmosphere {
@@ -27,19 +24,14 @@ using Json = nlohmann::ordered_json;
 
 // --- Reading -------------------------------------------------------------------
 
+// A key's path below `parent`, for messages: a key longer than any valid one is
+// quoted as an excerpt (text_input.h), so a message never echoes a huge key.
 std::string child_path(const std::string& parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+  const std::string shown = excerpt(key);
+  return parent.empty() ? shown : parent + "." + shown;
 }
 
 std::string display_path(const std::string& path) { return path.empty() ? "the top level" : path; }
-
-// A short excerpt of a value's JSON text.
-std::string excerpt(const Json& j) {
-  std::string text = j.dump();
-  constexpr size_t kMaxExcerpt = 40;
-  if (text.size() > kMaxExcerpt) text = text.substr(0, kMaxExcerpt) + "...";
-  return text;
-}
 
 // "a string (\"8000\")": the JSON type of a value and a short excerpt of it.
 std::string describe_found(const Json& j) {
@@ -63,7 +55,7 @@ std::string describe_found(const Json& j) {
       article = "a number";
       break;
   }
-  return article + " (" + excerpt(j) + ")";
+  return article + " (" + json_excerpt(j) + ")";
 }
 
 // Edit distance, for "did you mean" suggestions.
@@ -111,16 +103,21 @@ class Reader {
       if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
       std::string suggestion;
       // Suggest the closest valid key within 2 edits, or a quarter of the length
-      // for long keys (a missing "_rad" suffix).
+      // for long keys (a missing "_rad" suffix). The distance is at least the
+      // difference of the lengths: keys far longer than any valid key are not
+      // compared (the comparison's cost is the product of the lengths).
       size_t best = std::max<size_t>(2, key.size() / 4) + 1;
       for (const auto& v : valid) {
+        const size_t length_difference =
+            key.size() > v.size() ? key.size() - v.size() : v.size() - key.size();
+        if (length_difference >= best) continue;
         const size_t d = edit_distance(key, v);
         if (d < best) {
           best = d;
           suggestion = v;
         }
       }
-      std::string message = "unknown key \"" + key + "\"";
+      std::string message = "unknown key \"" + excerpt(key) + "\"";
       if (!suggestion.empty()) message += " (did you mean \"" + suggestion + "\"?)";
       message += "; valid keys in " + display_path(path) + (what.empty() ? "" : " (" + what + ")") +
                  ": " + quoted_list(valid);
@@ -188,7 +185,7 @@ class Reader {
   bool named(const std::string& path, const std::string& name, const detail::Named<E> (&names)[N],
              const std::string& thing, const std::string& plural, E* out) {
     if (detail::value_of(names, name, out)) return true;
-    error(path, "unknown " + thing + " \"" + name + "\"; valid " + plural + ": " +
+    error(path, "unknown " + thing + " \"" + excerpt(name) + "\"; valid " + plural + ": " +
                     detail::name_list(names, true));
     return false;
   }
@@ -197,7 +194,7 @@ class Reader {
   void colour(const Json& j, const std::string& path, glm::dvec3* out) {
     if (!j.is_array() || j.size() != 3) {
       const std::string found =
-          j.is_array() ? "an array of " + std::to_string(j.size()) + " (" + excerpt(j) + ")"
+          j.is_array() ? "an array of " + std::to_string(j.size()) + " (" + json_excerpt(j) + ")"
                        : describe_found(j);
       error(path, "expected an array of 3 numbers [r, g, b], found " + found);
       return;
@@ -346,7 +343,7 @@ class Reader {
     check_keys(j, path, {"model", "g"}, "the fog phase function");
     std::string model;
     if (string_key(j, path, "model", false, &model) && model != detail::kFogPhaseModelName) {
-      error(child_path(path, "model"), "unsupported phase model \"" + model +
+      error(child_path(path, "model"), "unsupported phase model \"" + excerpt(model) +
                                            "\" for fog; valid models: \"" +
                                            std::string(detail::kFogPhaseModelName) + "\"");
     }
@@ -460,8 +457,13 @@ class Reader {
   std::vector<std::string> errors_;
 };
 
+// Thrown from the parser's callback when arrays and objects nest deeper than
+// kMaxJsonNestingDepth: it stops the parse before the document is any deeper.
+struct NestedTooDeeply {};
+
 // Finds duplicate keys while nlohmann parses (it would keep the last silently),
-// tracking the path of the container being parsed.
+// tracking the path of the container being parsed, and stops a document nested
+// too deeply (the work on a document, copies and messages, recurses).
 class DuplicateKeyFinder {
  public:
   // `root`: the path of the document itself ("" for a parameter file, "fog" for a
@@ -471,10 +473,9 @@ class DuplicateKeyFinder {
   bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
     switch (event) {
       case Json::parse_event_t::object_start:
-        stack_.push_back({true, {}, {}, 0});
-        break;
       case Json::parse_event_t::array_start:
-        stack_.push_back({false, {}, {}, 0});
+        if (stack_.size() >= static_cast<size_t>(kMaxJsonNestingDepth)) throw NestedTooDeeply{};
+        stack_.push_back({event == Json::parse_event_t::object_start, {}, {}, 0});
         break;
       case Json::parse_event_t::key: {
         Frame& top = stack_.back();
@@ -547,15 +548,47 @@ std::string location(std::string_view text, size_t offset) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-// nlohmann's message without its "[json.exception...] parse error at ...: " prefix.
-std::string parse_error_reason(const std::string& what) {
-  const size_t at = what.find("column ");
-  if (at != std::string::npos) {
-    const size_t colon = what.find(": ", at);
-    if (colon != std::string::npos) return what.substr(colon + 2);
+// The byte offset of the first array or object opened deeper than `limit`
+// (text.size() if none): a linear scan that skips strings. Used on a prefix the
+// parser has read without error, where its depth is the parser's.
+size_t too_deep_at(std::string_view text, int limit) {
+  int depth = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\') ++i;
+      }
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
   }
-  const size_t bracket = what.find("] ");
-  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+  return text.size();
+}
+
+// nlohmann's message without its "[json.exception...] parse error at ...: "
+// prefix, the text it quotes ("last read: '...'", the literal of a number too
+// large) cut to an excerpt: it may be a whole megabyte-long token.
+std::string parse_error_reason(const std::string& what) {
+  std::string reason = what;
+  const size_t at = what.find("column ");
+  const size_t colon = at == std::string::npos ? at : what.find(": ", at);
+  if (colon != std::string::npos) {
+    reason = what.substr(colon + 2);
+  } else {
+    const size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) reason = what.substr(bracket + 2);
+  }
+  // The quoted text runs from the first quote to the last.
+  const size_t open = reason.find('\'');
+  const size_t close = reason.rfind('\'');
+  if (open != std::string::npos && close > open) {
+    reason = reason.substr(0, open + 1) + excerpt(reason.substr(open + 1, close - open - 1)) +
+             reason.substr(close);
+  }
+  return reason;
 }
 
 Error prefixed(std::string_view source, const std::string& lines) {
@@ -717,6 +750,10 @@ Status parse_document(std::string_view text, std::string_view source, const std:
   DuplicateKeyFinder duplicates(root);
   try {
     *document = Json::parse(text.begin(), text.end(), std::ref(duplicates));
+  } catch (const NestedTooDeeply&) {
+    return Error{std::string(source) + ": arrays and objects nested too deeply (limit " +
+                 std::to_string(kMaxJsonNestingDepth) + ") at " +
+                 location(text, too_deep_at(text, kMaxJsonNestingDepth))};
   } catch (const Json::parse_error& e) {
     // e.byte is the 1-based offset of the character that could not be read.
     const size_t offset = e.byte > 0 ? static_cast<size_t>(e.byte - 1) : 0;
@@ -730,7 +767,9 @@ Status parse_document(std::string_view text, std::string_view source, const std:
     const size_t open = what.find('\'');
     const size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
     if (close != std::string::npos) {
-      const size_t at = text.find(what.substr(open + 1, close - open - 1));
+      // The literal's first occurrence locates it (a linear search: the literal
+      // is a number, so its first character starts no other long match).
+      const size_t at = text.find(std::string_view(what).substr(open + 1, close - open - 1));
       if (at != std::string_view::npos) message += " at " + location(text, at);
     }
     return Error{message + ": " + parse_error_reason(what)};
@@ -772,22 +811,12 @@ Result<T> from_json(std::string_view text, std::string_view source, const std::s
   return value;
 }
 
-// The whole of the file at `path`, or why it cannot be read.
+// The whole of the file at `path` (at most kMaxParameterFileBytes), or why it
+// cannot be read.
 Status read_file(const std::string& path, std::string* text) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return Error{"cannot read parameter file \"" + path + "\": it is a directory"};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{"cannot read parameter file \"" + path + "\": " + std::strerror(errno)};
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) {
-    return Error{"cannot read parameter file \"" + path + "\": " + std::strerror(errno)};
-  }
-  *text = contents.str();
+  Result<std::string> contents = read_text_file(path, "parameter file", kMaxParameterFileBytes);
+  if (!contents) return contents.status();
+  *text = std::move(*contents);
   return Status::ok_status();
 }
 

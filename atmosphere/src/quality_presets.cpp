@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "atmosphere/spectrum.h"
+#include "atmosphere/text_input.h"
 
 namespace atmosphere {
 namespace embedded {
@@ -336,7 +337,8 @@ Result<RenderQuality> parse_render_quality(const std::string& text) {
     any = true;
     const size_t eq = item.find('=');
     if (eq == std::string::npos) {
-      return Error{"quality '" + text + "': '" + item + "' is not key=value; keys: " + knob_keys()};
+      return Error{"quality '" + excerpt(text) + "': '" + item +
+                   "' is not key=value; keys: " + knob_keys()};
     }
     const std::string key = item.substr(0, eq);
     const std::string value = item.substr(eq + 1);
@@ -345,29 +347,30 @@ Result<RenderQuality> parse_render_quality(const std::string& text) {
       if (key == k.key) knob = &k;
     }
     if (knob == nullptr) {
-      return Error{"quality '" + text + "': unknown key '" + key + "'; keys: " + knob_keys()};
+      return Error{"quality '" + excerpt(text) + "': unknown key '" + excerpt(key) +
+                   "'; keys: " + knob_keys()};
     }
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-      return Error{"quality '" + text + "': '" + key + "' is given twice"};
+      return Error{"quality '" + excerpt(text) + "': '" + key + "' is given twice"};
     }
     seen.push_back(key);
     if (!knob->read(quality, value)) {
-      return Error{"quality '" + text + "': " + key + "=" + value + " is not valid; valid: " + key +
-                   "=" + knob->form};
+      return Error{"quality '" + excerpt(text) + "': " + key + "=" + value +
+                   " is not valid; valid: " + key + "=" + knob->form};
     }
   }
   if (!any) return Error{"quality: empty text; keys: " + knob_keys()};
   if (Status s = validate(quality.settings); !s) {
-    return Error{"quality '" + text + "': " + s.message()};
+    return Error{"quality '" + excerpt(text) + "': " + s.message()};
   }
   for (double nm : quality.colour.wavelengths_nm) {
     if (!(nm >= kMinWavelengthNm && nm <= kMaxWavelengthNm)) {
-      return Error{"quality '" + text + "': wavelength " + format_double(nm) +
+      return Error{"quality '" + excerpt(text) + "': wavelength " + format_double(nm) +
                    " nm is outside [360, 830]"};
     }
   }
   if (quality.colour.wavelengths_nm.size() > static_cast<size_t>(ColourSettings::kMaxWavelengths)) {
-    return Error{"quality '" + text + "': more than " +
+    return Error{"quality '" + excerpt(text) + "': more than " +
                  std::to_string(ColourSettings::kMaxWavelengths) + " wavelengths"};
   }
   return quality;
@@ -389,7 +392,7 @@ Result<RenderQuality> quality_preset(const std::string& name) {
   }
   std::string names;
   for (const Preset& p : kPresets) names += (names.empty() ? "" : ", ") + std::string(p.name);
-  return Error{"unknown quality preset '" + name + "'; valid: " + names};
+  return Error{"unknown quality preset '" + excerpt(name) + "'; valid: " + names};
 }
 
 // --- The measured table ----------------------------------------------------------------
@@ -442,7 +445,7 @@ Result<std::vector<QualityMeasurement>> parse_quality_table_json(const std::stri
         }
         *field = value.get<double>();
       } else {
-        return Error{where + ": unknown key '" + key + "'"};
+        return Error{where + ": unknown key '" + excerpt(key) + "'"};
       }
     }
     if (known != 3 + std::size(kNumberKeys)) {
@@ -509,7 +512,8 @@ Result<ErrorBudget> parse_error_budget(const std::string& text) {
   for (const std::string& item : split(text, ',')) {
     const size_t eq = item.find('=');
     if (item.empty() || eq == std::string::npos) {
-      return Error{"error budget '" + text + "': '" + item + "' is not key=value; valid: " + form};
+      return Error{"error budget '" + excerpt(text) + "': '" + item +
+                   "' is not key=value; valid: " + form};
     }
     const std::string key = item.substr(0, eq);
     std::string value = item.substr(eq + 1);
@@ -518,16 +522,17 @@ Result<ErrorBudget> parse_error_budget(const std::string& text) {
       if (key == candidate.key) k = &candidate;
     }
     if (k == nullptr) {
-      return Error{"error budget '" + text + "': unknown key '" + key + "'; valid keys: " + keys +
+      return Error{"error budget '" + excerpt(text) + "': unknown key '" + excerpt(key) +
+                   "'; valid keys: " + keys +
                    " (mean, p99: relative luminance error; mean_de, p99_de: CIEDE2000)"};
     }
     if (budget.*(k->bound)) {
-      return Error{"error budget '" + text + "': '" + key + "' is given twice"};
+      return Error{"error budget '" + excerpt(text) + "': '" + key + "' is given twice"};
     }
     double scale = 1.0;
     if (!value.empty() && value.back() == '%') {
       if (!k->fraction) {
-        return Error{"error budget '" + text + "': " + key +
+        return Error{"error budget '" + excerpt(text) + "': " + key +
                      " is a CIEDE2000 difference, not a percentage; e.g. " + key + "=2"};
       }
       value.pop_back();
@@ -535,8 +540,8 @@ Result<ErrorBudget> parse_error_budget(const std::string& text) {
     }
     const std::optional<double> number = parse_double(value);
     if (!number || !(*number > 0.0)) {
-      return Error{"error budget '" + text + "': " + key + "=" + item.substr(eq + 1) +
-                   " must be a finite number > 0 (" + k->what + ")"};
+      return Error{"error budget '" + excerpt(text) + "': " + key + "=" +
+                   excerpt(item.substr(eq + 1)) + " must be a finite number > 0 (" + k->what + ")"};
     }
     budget.*(k->bound) = *number * scale;
   }

@@ -30,6 +30,7 @@
 #include "atmosphere/headless.h"
 #include "atmosphere/renderer.h"
 #include "atmosphere/spectrum.h"
+#include "atmosphere/text_input.h"
 #include "backend.h"
 #include "cli_common.h"
 #include "demo_frame.h"
@@ -166,7 +167,8 @@ class GpuBackend final : public Backend {
   Status check_options(const RenderOptions& options) const override {
     if (options.scattering_orders && *options.scattering_orders != "1" &&
         *options.scattering_orders != "all") {
-      return atmosphere::Error{"--scattering-orders: '" + *options.scattering_orders +
+      return atmosphere::Error{"--scattering-orders: '" +
+                               atmosphere::excerpt(*options.scattering_orders) +
                                "' is not valid for the gpu backend; valid: 1 (single "
                                "scattering) or all (the multiple-scattering table, the default)"};
     }

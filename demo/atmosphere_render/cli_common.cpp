@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "atmosphere/spectrum.h"
+#include "atmosphere/text_input.h"
 
 namespace atmosphere_render {
 
@@ -92,7 +93,8 @@ Result<atmosphere::AtmosphereParams> load_atmosphere(const AtmosphereChoice& cho
   bool known = false;
   for (const std::string& name : names) known = known || name == choice.preset;
   if (!known) {
-    return Error{"unknown preset '" + choice.preset + "'; valid presets: " + join(names)};
+    return Error{"unknown preset '" + atmosphere::excerpt(choice.preset) +
+                 "'; valid presets: " + join(names)};
   }
   auto params = atmosphere::preset(choice.preset);
   if (!params) return Error{params.message()};
@@ -134,7 +136,7 @@ Result<ScatteringChoice> parse_scattering_choice(const std::string* orders,
     if (*orders == "all") {
       choice.max_orders = 0;
     } else if (!n || *n < 1 || *n > 1000000) {
-      return Error{"--scattering-orders: '" + *orders +
+      return Error{"--scattering-orders: '" + atmosphere::excerpt(*orders) +
                    "' is not valid; valid: 1 (single scattering, the reference integrator), "
                    "N in 2..1000000 (the path tracer, orders 1..N) or all (the path tracer, "
                    "every order)"};

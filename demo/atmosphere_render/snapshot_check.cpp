@@ -15,6 +15,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "atmosphere/text_input.h"
+
 namespace atmosphere_render {
 namespace {
 
@@ -83,7 +85,7 @@ std::optional<double> parse_number(const std::string& text) {
 // Sets `k` in `t` from a threshold's text value ("1%", "0.05", "2", "0"), or says
 // what is wrong (without the context, which the caller adds).
 Status set_threshold(const ThresholdKey& k, std::string value, SnapshotThresholds& t) {
-  const std::string given = value;
+  const std::string given = atmosphere::excerpt(value);
   if (k.kind == ThresholdKind::kCount) {
     const bool digits = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
       return std::isdigit(static_cast<unsigned char>(c)) != 0;
@@ -209,6 +211,7 @@ Result<SnapshotThresholds> parse_snapshot_thresholds(const std::string& text,
   const std::string form = "key=value[,key=value...] with the keys " + key_list() +
                            " (e.g. mean=1%,p99=5%,mean_de=1,p99_de=2)";
   if (text.empty()) return Error{"thresholds: empty; valid: " + form};
+  const std::string shown = "thresholds '" + atmosphere::excerpt(text) + "'";
   std::vector<std::string> seen;
   size_t start = 0;
   while (start <= text.size()) {
@@ -217,20 +220,21 @@ Result<SnapshotThresholds> parse_snapshot_thresholds(const std::string& text,
     start = comma + 1;
     const size_t eq = item.find('=');
     if (eq == std::string::npos) {
-      return Error{"thresholds '" + text + "': '" + item + "' is not key=value; valid: " + form};
+      return Error{shown + ": '" + atmosphere::excerpt(item) +
+                   "' is not key=value; valid: " + form};
     }
     const std::string key = item.substr(0, eq);
     const ThresholdKey* k = find_key(key);
     if (k == nullptr) {
-      return Error{"thresholds '" + text + "': unknown key '" + key +
+      return Error{shown + ": unknown key '" + atmosphere::excerpt(key) +
                    "'; valid keys: " + key_list() + " (" + kKeyMeanings + ")"};
     }
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-      return Error{"thresholds '" + text + "': '" + key + "' is given twice"};
+      return Error{shown + ": '" + key + "' is given twice"};
     }
     seen.push_back(key);
     if (Status s = set_threshold(*k, item.substr(eq + 1), base); !s) {
-      return Error{"thresholds '" + text + "': " + s.message()};
+      return Error{shown + ": " + s.message()};
     }
   }
   return base;
@@ -246,20 +250,22 @@ Result<SnapshotThresholds> parse_snapshot_thresholds_json(const nlohmann::json& 
   for (const auto& [key, value] : object.items()) {
     const ThresholdKey* k = find_key(key);
     if (k == nullptr) {
-      return Error{where + ": unknown key '" + key + "'; valid keys: " + key_list() + " (" +
-                   kKeyMeanings + ")"};
+      return Error{where + ": unknown key '" + atmosphere::excerpt(key) +
+                   "'; valid keys: " + key_list() + " (" + kKeyMeanings + ")"};
     }
     const std::string at = where + "." + key;
     std::string text;
     if (k->kind == ThresholdKind::kCount) {
       if (!value.is_number_integer() || value.get<long long>() < 0) {
-        return Error{at + ": must be a whole number >= 0 (" + k->what + "), not " + value.dump()};
+        return Error{at + ": must be a whole number >= 0 (" + k->what + "), not " +
+                     atmosphere::json_excerpt(value)};
       }
       text = std::to_string(value.get<long long>());
     } else if (value.is_number()) {
       const double number = value.get<double>();
       if (!std::isfinite(number) || number < 0.0) {
-        return Error{at + ": must be a finite number >= 0 (" + k->what + "), not " + value.dump()};
+        return Error{at + ": must be a finite number >= 0 (" + k->what + "), not " +
+                     atmosphere::json_excerpt(value)};
       }
       base.*(k->value) = number;
       continue;
@@ -271,7 +277,7 @@ Result<SnapshotThresholds> parse_snapshot_thresholds_json(const nlohmann::json& 
                    (k->kind == ThresholdKind::kFraction
                         ? std::string("a number (a fraction) or a percentage string such as \"1%\"")
                         : std::string("a number (CIEDE2000)")) +
-                   ", not " + value.dump()};
+                   ", not " + atmosphere::json_excerpt(value)};
     }
     if (Status s = set_threshold(*k, text, base); !s) return Error{at + ": " + s.message()};
   }

@@ -11,16 +11,15 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "atmosphere/image_io.h"
+#include "atmosphere/text_input.h"
 #include "backend.h"
 #include "cli_common.h"
 #include "commands.h"
@@ -116,23 +115,29 @@ Status write_text(const std::string& path, const std::string& text) {
 
 // The directory's sweep state (sweep.json): which spec its files belong to.
 // A different spec is refused unless --force.
+// The state is the spec's path, its hash and the number of points: 1 MiB holds
+// any (a path is at most 4 KiB); a larger or unreadable one is another spec's.
+constexpr std::size_t kMaxSweepStateBytes = std::size_t{1} << 20;
+
 Status claim_directory(const std::string& dir, const SweepSpec& spec, bool force) {
   const std::string path = dir + "/sweep.json";
-  std::ifstream in(path);
-  if (in) {
-    std::stringstream text;
-    text << in.rdbuf();
-    const nlohmann::json state = nlohmann::json::parse(text.str(), nullptr, false);
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    const Result<nlohmann::ordered_json> read =
+        read_sweep_json(path, "sweep state", kMaxSweepStateBytes);
+    const nlohmann::ordered_json state = read ? *read : nlohmann::ordered_json();
     const std::string hash =
         state.is_object() && state.contains("spec_hash") && state["spec_hash"].is_string()
             ? state["spec_hash"].get<std::string>()
             : "";
     if (hash == spec.hash) return Status::ok_status();
     if (!force) {
-      const std::string other =
-          state.is_object() && state.contains("spec") ? state["spec"].dump() : "?";
-      return Error{"'" + dir + "' holds a sweep of another spec (" + other + ", hash " + hash +
-                   "; this spec's hash is " + spec.hash +
+      const std::string other = !read ? read.message()
+                                : state.is_object() && state.contains("spec")
+                                    ? atmosphere::json_excerpt(state["spec"])
+                                    : "?";
+      return Error{"'" + dir + "' holds a sweep of another spec (" + other + ", hash " +
+                   atmosphere::excerpt(hash) + "; this spec's hash is " + spec.hash +
                    "): its images would not be this spec's; use another -o DIR, or --force to "
                    "render this spec there (its points are then rendered afresh)"};
     }

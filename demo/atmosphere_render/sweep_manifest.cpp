@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+
+#include "atmosphere/params.h"
+#include "atmosphere/text_input.h"
 
 namespace atmosphere_render {
 namespace {
@@ -38,13 +40,13 @@ constexpr RebuildKind kKinds[] = {
     {"programs", &Rebuilds::programs, &RebuildTotals::programs},
 };
 
-Result<std::string> read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot read '" + path + "'"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// The size limits of the files a sweep reads back (atmosphere/text_input.h). A
+// point's record is about 600 bytes plus its parameters' values, a spectral
+// table at most (tens of KB): 1 MiB. A manifest lists its points' records:
+// 256 MiB is about 400,000 points; a larger one is skipped by --merge with a
+// warning, which then takes its points from their own records.
+constexpr std::size_t kMaxPointRecordBytes = std::size_t{1} << 20;
+constexpr std::size_t kMaxManifestBytes = std::size_t{256} << 20;
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -60,6 +62,16 @@ std::string number(double v) {
 }
 
 }  // namespace
+
+Result<Json> read_sweep_json(const std::string& path, std::string_view what,
+                             std::size_t max_bytes) {
+  const Result<std::string> text = atmosphere::read_text_file(path, what, max_bytes);
+  if (!text) return Error{text.message()};
+  if (atmosphere::Status s = atmosphere::check_json_syntax(*text, path); !s) {
+    return Error{s.message()};
+  }
+  return Json::parse(*text, nullptr, false);
+}
 
 RebuildTotals total_rebuilds(const std::vector<PointRecord>& records) {
   RebuildTotals totals;
@@ -130,11 +142,9 @@ std::optional<PointRecord> done_record(const std::string& dir, const std::string
   const std::string path = record_path(dir, name);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  const Result<std::string> text = read_text(path);
-  if (!text) return std::nullopt;
-  const Json j = Json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return std::nullopt;
-  Result<PointRecord> record = record_from_json(j);
+  const Result<Json> j = read_sweep_json(path, "point record", kMaxPointRecordBytes);
+  if (!j) return std::nullopt;
+  Result<PointRecord> record = record_from_json(*j);
   if (!record || record->spec_hash != spec_hash || record->name != name) return std::nullopt;
   for (const std::string& format : formats) {
     if (record->files.count(format) == 0) return std::nullopt;  // a format added since
@@ -220,10 +230,11 @@ std::string manifest_csv(const SweepSpec& spec, const std::vector<PointRecord>& 
 }
 
 Result<std::vector<PointRecord>> read_manifest(const std::string& path, std::string* spec_hash) {
-  const Result<std::string> text = read_text(path);
-  if (!text) return Error{text.message()};
-  const Json j = Json::parse(*text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("points") || !j.contains("spec_hash")) {
+  const Result<Json> read = read_sweep_json(path, "sweep manifest", kMaxManifestBytes);
+  if (!read) return Error{read.message()};
+  const Json& j = *read;
+  if (!j.is_object() || !j.contains("points") || !j["points"].is_array() ||
+      !j.contains("spec_hash") || !j["spec_hash"].is_string()) {
     return Error{"'" + path + "' is not a sweep manifest"};
   }
   *spec_hash = j["spec_hash"].get<std::string>();

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "atmosphere/result.h"
@@ -66,6 +67,15 @@ std::string manifest_json(const SweepSpec& spec, const std::vector<PointRecord>&
                           const std::optional<ShardChoice>& shard,
                           const std::vector<std::size_t>& missing);
 std::string manifest_csv(const SweepSpec& spec, const std::vector<PointRecord>& records);
+// The JSON document of a file a sweep wrote and reads back (a manifest, a
+// point's record, the directory's state), read with a size limit of
+// `max_bytes` and checked as the parameter files are (check_json_syntax:
+// well-formed, no key twice, nested at most kMaxJsonNestingDepth deep); `what`
+// names the file in messages ("sweep manifest").
+atmosphere::Result<nlohmann::ordered_json> read_sweep_json(const std::string& path,
+                                                           std::string_view what,
+                                                           std::size_t max_bytes);
+
 // The records of a manifest file, with the spec hash it was written for.
 atmosphere::Result<std::vector<PointRecord>> read_manifest(const std::string& path,
                                                            std::string* spec_hash);

@@ -1,16 +1,15 @@
 #include "sweep_spec.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "atmosphere/text_input.h"
 
 namespace atmosphere_render {
 namespace {
@@ -21,6 +20,10 @@ using atmosphere::Status;
 using Json = nlohmann::json;
 
 constexpr std::size_t kMaxPoints = 1000000;
+// The spec file: a million points listed as explicit values take about 6 bytes
+// a value per axis, so 64 MiB holds any valid spec of a few axes (ranges need
+// far less); beyond it the read stops (atmosphere/text_input.h).
+constexpr std::size_t kMaxSpecBytes = std::size_t{64} << 20;
 constexpr std::size_t kMaxListedProblems = 30;
 constexpr std::size_t kMaxSummaryChars = 96;
 
@@ -82,7 +85,8 @@ const ViewField* find_view_field(const std::string& key) {
   return nullptr;
 }
 
-std::string in_quotes(const std::string& text) { return "'" + text + "'"; }
+// A key or value from the spec, quoted: an excerpt of it (text_input.h).
+std::string in_quotes(const std::string& text) { return "'" + atmosphere::excerpt(text) + "'"; }
 
 std::string json_type(const Json& j) {
   if (j.is_boolean()) return "a boolean";
@@ -93,10 +97,11 @@ std::string json_type(const Json& j) {
   return "null";
 }
 
+// A value for a message: a string's text or another value's JSON, as an excerpt
+// that never serializes more of the value than it shows.
 std::string short_json(const Json& j) {
-  std::string text = j.is_string() ? j.get<std::string>() : j.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
+  return j.is_string() ? atmosphere::excerpt(j.get_ref<const std::string&>())
+                       : atmosphere::json_excerpt(j);
 }
 
 // Parses strictly: the parameter files' syntax check (malformed text names its
@@ -290,7 +295,7 @@ class Problems {
 };
 
 std::string axis_name(std::size_t i, const std::string& field) {
-  return "axes[" + std::to_string(i) + "] (" + field + ")";
+  return "axes[" + std::to_string(i) + "] (" + atmosphere::excerpt(field) + ")";
 }
 
 // Every line of `message` prefixed by `prefix`.
@@ -298,18 +303,6 @@ void add_lines(Problems& problems, const std::string& prefix, const std::string&
   std::istringstream in(message);
   std::string line;
   while (std::getline(in, line)) problems.add(prefix + line);
-}
-
-Result<std::string> read_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return Error{"cannot read sweep spec '" + path + "': it is a directory"};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot read sweep spec '" + path + "': " + std::strerror(errno)};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // `relative` against the spec's directory (absolute paths stay).
@@ -353,7 +346,7 @@ std::string value_text(const Json& value) {
 
 Result<SweepSpec> load_sweep_spec(const std::string& path, const FindBackend& find_backend,
                                   const std::vector<std::string>& backend_names) {
-  const Result<std::string> text = read_text(path);
+  const Result<std::string> text = atmosphere::read_text_file(path, "sweep spec", kMaxSpecBytes);
   if (!text) return Error{text.message()};
   Json spec;
   if (Status s = parse_strict(*text, path, &spec); !s) return Error{s.message()};
