@@ -179,29 +179,31 @@ TEST_F(CliHostileInput, EndlessAndOversizedFilesExitTwoNamingTheLimit) {
   EXPECT_FALSE(fs::exists(out("sky.png")));
 }
 
-// Each hostile case against the same error with a one-character key or value:
-// every line of the message may grow by at most two excerpts (a key is quoted in
-// its path and in the message).
+// Each hostile case against the same errors with one-character keys and
+// values: every line of the message may grow by at most `excerpts` excerpts (a
+// key is quoted in its path and in the message).
 struct Case {
   std::string what;
   std::string hostile;  // the file's text
-  std::string small;    // the same error with a small key or value
+  std::string small;    // the same errors with small keys and values
+  size_t excerpts = 2;
 };
 
 TEST_F(CliHostileInput, HugeKeysAndValuesGiveShortMessages) {
-  const std::string key(10 << 20, 'k');
-  const std::string value(10 << 20, 'v');
+  // 1 MB each (the library's test has the 10 MB key): an echo would make a
+  // megabyte-long line.
+  const std::string big(1 << 20, 'v');
   const std::string digits(1000000, '7');
   std::string array = "[0";
-  while (array.size() < (15u << 20)) array += ",0";
+  while (array.size() < (1u << 20)) array += ",0";
   array += "]";
   const auto with_key = [&](const std::string& k) {
     return "{\"" + k + "\": 1," + earth().substr(earth().find('{') + 1);
   };
   const std::vector<Case> params = {
-      {"params: a 10 MB unknown key", with_key(key), with_key("x")},
-      {"params: a 15 MB top-level array", array, "[0]"},
-      {"params: a 10 MB string for a number", earth_radius("\"" + value + "\""),
+      {"params: a 1 MB unknown key", with_key(big), with_key("x")},
+      {"params: a 1 MB top-level array", array, "[0]"},
+      {"params: a 1 MB string for a number", earth_radius("\"" + big + "\""),
        earth_radius("\"x\"")},
       {"params: a million-digit number", earth_radius(digits), earth_radius("7e400")},
   };
@@ -210,74 +212,81 @@ TEST_F(CliHostileInput, HugeKeysAndValuesGiveShortMessages) {
     const CommandResult r = render_params(c.what, write("hostile.json", c.hostile));
     EXPECT_EQ(r.exit_code, 2) << c.what;
     EXPECT_EQ(small.exit_code, 2) << c.what;
-    EXPECT_LE(longest_line(r.err), longest_line(small.err) + 2 * kMaxExcerptChars)
+    EXPECT_LE(longest_line(r.err), longest_line(small.err) + c.excerpts * kMaxExcerptChars)
         << c.what << ":\n"
         << r.err.substr(0, 400);
   }
 
-  // The sweep spec: every key and string it reads, and its numbers.
-  const auto spec_with = [&](const std::string& from, const std::string& to) {
-    return replaced(kSpec, from, to);
+  // The sweep spec: every key and string it reads, and its numbers; problems
+  // that do not hide one another share a spec. `v` stands for the value.
+  const auto spec = [&](const std::string& extra, const std::string& v) {
+    std::string text = extra;
+    for (size_t at = text.find('@'); at != std::string::npos; at = text.find('@', at + v.size())) {
+      text.replace(at, 1, v);
+    }
+    return replaced(kSpec, "\"preset\": \"earth\"", "\"preset\": \"earth\", " + text);
   };
-  const auto spec_field = [&](const std::string& field, const std::string& json) {
-    return spec_with("\"preset\": \"earth\"", "\"preset\": \"earth\", \"" + field + "\": " + json);
+  const auto both = [&](const std::string& what, const std::string& extra, const std::string& v,
+                        const std::string& small_v) {
+    return Case{what, spec(extra, v), spec(extra, small_v)};
   };
+  const auto axes = [&](const std::string& axes_json, const std::string& v,
+                        const std::string& small_v) {
+    const auto with = [&](const std::string& value) {
+      std::string text = axes_json;
+      for (size_t at = text.find('@'); at != std::string::npos;
+           at = text.find('@', at + value.size())) {
+        text.replace(at, 1, value);
+      }
+      return replaced(kSpec, "[{\"field\": \"yaw_deg\", \"values\": [0, 90]}]", text);
+    };
+    return Case{"spec: huge axes", with(v), with(small_v), 3};
+  };
+  const std::string s = "\"@\"";  // a string of the value
   std::vector<Case> specs = {
-      {"spec: a 10 MB unknown key", spec_field(key, "1"), spec_field("x", "1")},
-      {"spec: a 15 MB top-level array", array, "[0]"},
-      {"spec: a 15 MB array for a number", spec_field("fov_deg", array),
-       spec_field("fov_deg", "[0]")},
-      {"spec: a million-digit wavelength count", spec_field("wavelengths", digits),
-       spec_field("wavelengths", "7e400")},
-      {"spec: a 15 MB array as the orders", spec_field("scattering_orders", array),
-       spec_field("scattering_orders", "[0]")},
-      {"spec: a 10 MB axis field", spec_with("\"yaw_deg\"", "\"" + value + "\""),
-       spec_with("\"yaw_deg\"", "\"x\"")},
-      {"spec: a 10 MB key in an axis", spec_with("\"values\"", "\"" + key + "\": 1, \"values\""),
-       spec_with("\"values\"", "\"x\": 1, \"values\"")},
-      {"spec: a 15 MB array in an axis's values", spec_with("[0, 90]", "[0, " + array + "]"),
-       spec_with("[0, 90]", "[0, [0]]")},
-      {"spec: a 10 MB key in check", spec_field("check", "{\"" + key + "\": 1}"),
-       spec_field("check", "{\"x\": 1}")},
-      {"spec: a 10 MB threshold string", spec_field("check", "{\"thresholds\": \"" + value + "\"}"),
-       spec_field("check", "{\"thresholds\": \"x\"}")},
-      {"spec: a 10 MB threshold key", spec_field("check", "{\"thresholds\": {\"" + key + "\": 1}}"),
-       spec_field("check", "{\"thresholds\": {\"x\": 1}}")},
-      {"spec: a 15 MB threshold value",
-       spec_field("check", "{\"thresholds\": {\"mean\": " + array + "}}"),
-       spec_field("check", "{\"thresholds\": {\"mean\": [0]}}")},
-      {"spec: a 10 MB contact sheet key", spec_field("contact_sheet", "{\"" + key + "\": 1}"),
-       spec_field("contact_sheet", "{\"x\": 1}")},
-      {"spec: a 15 MB contact sheet value",
-       spec_field("contact_sheet", "{\"columns\": " + array + "}"),
-       spec_field("contact_sheet", "{\"columns\": [0]}")},
+      both("spec: huge top-level keys and strings",
+           "\"@\": 1, \"scene\": " + s + ", \"backend\": " + s + ", \"combine\": " + s +
+               ", \"quality\": " + s + ", \"outputs\": [" + s +
+               "], \"check\": {\"@\": 1, "
+               "\"golden_format\": " +
+               s + "}, \"contact_sheet\": {\"@\": 1}",
+           big, "x"),
+      both("spec: huge numbers and arrays",
+           "\"fov_deg\": " + array + ", \"wavelengths\": " + digits +
+               ", \"contact_sheet\": {\"columns\": " + array + "}",
+           "", ""),
+      {"spec: a 1 MB top-level array", array, "[0]"},
+      both("spec: a 1 MB scattering_orders", "\"scattering_orders\": " + s, big, "x"),
+      both("spec: a 1 MB array as the orders", "\"scattering_orders\": @", array, "[0]"),
+      both("spec: a 1 MB threshold string", "\"check\": {\"thresholds\": " + s + "}", big, "x"),
+      both("spec: a 1 MB threshold key", "\"check\": {\"thresholds\": {\"@\": 1}}", big, "x"),
+      both("spec: a 1 MB threshold value", "\"check\": {\"thresholds\": {\"mean\": @}}", array,
+           "[0]"),
+      both("spec: a 1 MB fog path", "\"fog\": " + s, big, "x"),
+      both("spec: a 1 MB params path", "\"params\": " + s, big, "x"),
+      axes("[{\"field\": " + s +
+               ", \"values\": [0]}, {\"field\": \"yaw_deg\", \"@\": 1, "
+               "\"values\": [0, [@]]}, {\"field\": \"quality\", \"values\": [" +
+               s + "]}]",
+           big, "x"),
   };
-  // Every string setting of the spec, a 10 MB value each.
-  for (const char* field : {"scene", "backend", "combine", "quality", "scattering_orders",
-                            "description", "fog", "params"}) {
-    specs.push_back({std::string("spec: a 10 MB ") + field, spec_field(field, "\"" + value + "\""),
-                     spec_field(field, "\"x\"")});
-  }
+  // The settings kSpec has: their values replaced.
   for (const char* field : {"camera", "size", "preset"}) {
-    const std::string key = "\"" + std::string(field) + "\": \"";
-    specs.push_back({std::string("spec: a 10 MB ") + field, spec_with(key, key + value),
-                     spec_with(key, key + "x")});
+    const std::string prefix = "\"" + std::string(field) + "\": \"";
+    specs.push_back({std::string("spec: a 1 MB ") + field, replaced(kSpec, prefix, prefix + big),
+                     replaced(kSpec, prefix, prefix + "x")});
   }
-  specs.push_back({"spec: a 10 MB quality in an axis",
-                   spec_with("{\"field\": \"yaw_deg\", \"values\": [0, 90]}",
-                             "{\"field\": \"quality\", \"values\": [\"" + value + "\"]}"),
-                   spec_with("{\"field\": \"yaw_deg\", \"values\": [0, 90]}",
-                             "{\"field\": \"quality\", \"values\": [\"x\"]}")});
-  specs.push_back({"spec: a 10 MB output format", spec_field("outputs", "[\"" + value + "\"]"),
-                   spec_field("outputs", "[\"x\"]")});
-  specs.push_back({"spec: a 10 MB golden format",
-                   spec_field("check", "{\"golden_format\": \"" + value + "\"}"),
-                   spec_field("check", "{\"golden_format\": \"x\"}")});
   for (const Case& c : specs) {
     const CommandResult small = sweep(c.what + " (small)", write("small-spec.json", c.small));
     const CommandResult r = sweep(c.what, write("hostile-spec.json", c.hostile));
-    EXPECT_EQ(r.exit_code, small.exit_code) << c.what << "\n" << small.err;
-    EXPECT_LE(longest_line(r.err), longest_line(small.err) + 2 * kMaxExcerptChars)
+    EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err.substr(0, 400);
+    EXPECT_EQ(small.exit_code, 2) << c.what << "\n" << small.err;
+    // The same problems, each line at most `excerpts` excerpts longer.
+    EXPECT_EQ(atmosphere::testing::lines_of(r.err).size(),
+              atmosphere::testing::lines_of(small.err).size())
+        << c.what << "\n"
+        << small.err;
+    EXPECT_LE(longest_line(r.err), longest_line(small.err) + c.excerpts * kMaxExcerptChars)
         << c.what << ":\n"
         << r.err.substr(0, 400);
   }

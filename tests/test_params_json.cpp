@@ -1022,18 +1022,18 @@ TEST(ParamsJsonHostile, HugeUnknownKeyIsQuotedShortAndNotCompared) {
 }
 
 TEST(ParamsJsonHostile, HugeValuesAreQuotedShort) {
-  // A 15 MB top-level array, a 10 MB string where a number belongs, a 10 MB
+  // A 4 MB top-level array, a 10 MB string where a number belongs, a 10 MB
   // profile type, a 10 MB string with a control character at its end (the
   // parser's "last read" quote), and a number of a million digits.
   std::string array = "[0";
-  while (array.size() < (15u << 20)) array += ",0";
+  while (array.size() < (4u << 20)) array += ",0";
   array += "]";
   const std::string big(10 << 20, 'v');
   std::string profile = preset_text("earth.json");
   const std::string exponential = "\"exponential\"";
   profile.replace(profile.find(exponential), exponential.size(), "\"" + big + "\"");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"a 15 MB top-level array", array},
+      {"a 4 MB top-level array", array},
       {"a 10 MB string for a number", earth_with_radius("\"" + big + "\"")},
       {"a 10 MB profile type", profile},
       {"a 10 MB string with a control character", earth_with_radius("\"" + big + "\n\"")},

@@ -99,7 +99,9 @@ Result<atmosphere::AtmosphereParams> load_atmosphere(const AtmosphereChoice& cho
   auto params = atmosphere::preset(choice.preset);
   if (!params) return Error{params.message()};
   const Status valid = atmosphere::validate(*params);
-  if (!valid) return Error{"preset '" + choice.preset + "' is invalid: " + valid.message()};
+  if (!valid)
+    return Error{"preset '" + atmosphere::excerpt(choice.preset) +
+                 "' is invalid: " + valid.message()};
   return params;
 }
 
@@ -107,17 +109,17 @@ Result<Size> parse_size(const std::string& text, const std::string& flag) {
   const std::string expected = "; expected WxH with positive integers, e.g. 512x256";
   const size_t x = text.find('x');
   if (x == std::string::npos || text.find('x', x + 1) != std::string::npos) {
-    return Error{flag + ": '" + text + "' is not a size" + expected};
+    return Error{flag + ": '" + atmosphere::excerpt(text) + "' is not a size" + expected};
   }
   const std::string w = text.substr(0, x), h = text.substr(x + 1);
   if (!all_digits(w) || !all_digits(h) || w.size() > 9 || h.size() > 9) {
-    return Error{flag + ": '" + text + "' is not a size" + expected};
+    return Error{flag + ": '" + atmosphere::excerpt(text) + "' is not a size" + expected};
   }
   const long width = std::strtol(w.c_str(), nullptr, 10);
   const long height = std::strtol(h.c_str(), nullptr, 10);
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
-    return Error{flag + ": '" + text + "': width and height must each be in 1.." +
-                 std::to_string(kMaxImageSide)};
+    return Error{flag + ": '" + atmosphere::excerpt(text) +
+                 "': width and height must each be in 1.." + std::to_string(kMaxImageSide)};
   }
   return Size{static_cast<int>(width), static_cast<int>(height)};
 }

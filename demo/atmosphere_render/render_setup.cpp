@@ -6,6 +6,7 @@
 
 #include "atmosphere/environment_map.h"
 #include "atmosphere/quality_presets.h"
+#include "atmosphere/text_input.h"
 #include "atmosphere/units.h"
 #include "demo_scene.h"
 #include "environment_output.h"
@@ -80,7 +81,7 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   const std::string camera_name = !s.camera.empty() ? s.camera : demo ? "perspective" : "fisheye";
   const CameraChoice* camera = find_camera(camera_name);
   if (camera == nullptr) {
-    return Error{name(kCamera) + ": unknown camera '" + camera_name +
+    return Error{name(kCamera) + ": unknown camera '" + atmosphere::excerpt(camera_name) +
                  "'; valid: " + camera_names()};
   }
   if (demo && camera->model != CameraModel::kPerspective) {
