@@ -2,7 +2,8 @@
 // as a user runs them: JSON nested at any depth (parameter file, fog file, sweep
 // spec), endless files (/dev/zero, a FIFO fed without end) and files over the
 // size limit all exit 2 with a message naming the path and the limit; huge keys,
-// values and numbers give messages whose every line stays short. The inputs are
+// values and numbers give messages whose every line stays short; a sweep's
+// state and manifests are read with the same limits. The inputs are
 // generated here (over-limit files are sparse), so the whole runs in seconds.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -290,6 +291,41 @@ TEST_F(CliHostileInput, HugeKeysAndValuesGiveShortMessages) {
         << c.what << ":\n"
         << r.err.substr(0, 400);
   }
+}
+
+// The files a sweep reads back: its directory's state (sweep.json) and the
+// manifests --merge reads, nested too deeply or endless.
+TEST_F(CliHostileInput, SweepStateAndManifestsAreReadWithTheLimits) {
+  const std::string spec = write("spec.json", kSpec);
+  fs::create_directories(out("deep"));
+  write("deep/sweep.json", nested_array(100000));  // 200 KB, under the state's 1 MiB
+  CommandResult r =
+      timed("state nested", "sweep " + shell_quote(spec) + " -o " + shell_quote(out("deep")));
+  EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("holds a sweep of another spec (" + out("deep/sweep.json") +
+                       ": arrays and objects " + kNested),
+            std::string::npos)
+      << r.err.substr(0, 400);
+
+  fs::create_directories(out("endless"));
+  fs::create_symlink("/dev/zero", out("endless/sweep.json"));
+  r = timed("state /dev/zero", "sweep " + shell_quote(spec) + " -o " + shell_quote(out("endless")));
+  EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("larger than the limit of 1 MiB (1048576 bytes) for a sweep state (read "),
+            std::string::npos)
+      << r.err.substr(0, 400);
+
+  // A manifest nested too deeply is skipped with a warning; the merge then
+  // misses the points (exit 1), having rendered nothing.
+  write("deep/manifest.json", "{\"points\": " + nested_array(1000000) + "}");
+  r = timed("manifest nested",
+            "sweep " + shell_quote(spec) + " --merge " + shell_quote(out("deep")));
+  EXPECT_EQ(r.exit_code, 1) << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("warning: " + out("deep/manifest.json") + ": arrays and objects " + kNested),
+            std::string::npos)
+      << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("; skipped"), std::string::npos) << r.err.substr(0, 400);
+  EXPECT_LE(longest_line(r.err), 400u) << r.err.substr(0, 400);
 }
 
 }  // namespace
