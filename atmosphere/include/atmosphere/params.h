@@ -12,6 +12,7 @@
 #include "atmosphere/profile.h"
 #include "atmosphere/result.h"
 #include "atmosphere/spectrum.h"
+#include "atmosphere/text_input.h"  // the limits on files and messages
 
 namespace atmosphere {
 
@@ -67,10 +68,13 @@ Result<AtmosphereParams> preset(std::string_view name);
 Status validate(const AtmosphereParams& params);
 
 // JSON: parse (strict: unknown keys and wrong types are errors, malformed text
-// reports line and column), then validate. `source` names the text in messages.
+// reports line and column, arrays and objects nest at most kMaxJsonNestingDepth
+// deep), then validate. `source` names the text in messages, which quote at
+// most kMaxExcerptChars of any key or value (text_input.h).
 Result<AtmosphereParams> params_from_json(std::string_view text,
                                           std::string_view source = "parameters");
-// The same for a file's contents (an error names the path if it cannot be read).
+// The same for a file's contents (an error names the path if it cannot be read),
+// read with read_text_file: at most kMaxParameterFileBytes (text_input.h).
 Result<AtmosphereParams> load_params_file(const std::string& path);
 // The parameters as JSON text in the file format, every field written, which
 // params_from_json reads back to the same parameters (tests/test_params_json.cpp:
@@ -86,7 +90,8 @@ Result<FogParams> load_fog_file(const std::string& path);  // a file's contents,
 // The JSON syntax check the parameter files get, for the tools' own JSON files
 // (e.g. a sweep's spec): `text` is one well-formed document (else the line and
 // column of the problem) with no key twice in one object (else each duplicate's
-// path), every line of the message prefixed by `source`.
+// path), nested at most kMaxJsonNestingDepth deep (else the line and column
+// where it goes deeper), every line of the message prefixed by `source`.
 Status check_json_syntax(std::string_view text, std::string_view source);
 
 }  // namespace atmosphere
