@@ -159,12 +159,11 @@ std::vector<Edge> edges() {
        [](AtmosphereParams& p) { p = earth_on(env::kMinBottomRadiusM, env::kMaxThicknessM); },
        [](AtmosphereParams& p) { p = earth_on(env::kMinBottomRadiusM, 1.0000001e7); },
        {"top_radius_m = 10001001", "[bottom_radius_m + 1, bottom_radius_m + 1e7] m"}},
-      // The float radii's spacing at 1e8 m is 8 m: 24 m (three spacings) is
-      // always resolved, 2 m rounds to no atmosphere at all.
+      // The float radii's step at 1e8 m is 8 m: at least 1024 steps.
       {"thinnest atmosphere the float radii resolve on the largest planet",
-       [](AtmosphereParams& p) { p = earth_on(env::kMaxBottomRadiusM, 24.0); },
-       [](AtmosphereParams& p) { p = earth_on(env::kMaxBottomRadiusM, 2.0); },
-       {"top_radius_m = 100000002", "0 m thick in single precision", "at least 24 m"}},
+       [](AtmosphereParams& p) { p = earth_on(env::kMaxBottomRadiusM, 8192.0); },
+       [](AtmosphereParams& p) { p = earth_on(env::kMaxBottomRadiusM, 8191.0); },
+       {"top_radius_m = 100008191", "[bottom_radius_m + 8192,", "1024 of the float path's 8 m"}},
       {"densest media on the largest planet",
        [](AtmosphereParams& p) {
          p = earth_on(env::kMaxBottomRadiusM, env::kMaxThicknessM);

@@ -205,15 +205,15 @@ TEST(Validate, Radii) {
   p.top_radius_m = 6000e3;
   EXPECT_TRUE(
       HasProblem(p, {"top_radius_m = 6000000",
-                     "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
+                     "[bottom_radius_m + 512, bottom_radius_m + 1e7] m = [6360512, 16360000] m"}));
   p.top_radius_m = p.bottom_radius_m;
   EXPECT_TRUE(
       HasProblem(p, {"top_radius_m = 6360000",
-                     "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
+                     "[bottom_radius_m + 512, bottom_radius_m + 1e7] m = [6360512, 16360000] m"}));
   p.top_radius_m = kNaN;
   EXPECT_TRUE(
       HasProblem(p, {"top_radius_m = nan",
-                     "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
+                     "[bottom_radius_m + 512, bottom_radius_m + 1e7] m = [6360512, 16360000] m"}));
   p.top_radius_m = kInf;
   EXPECT_TRUE(HasProblem(p, {"top_radius_m = inf", "not a finite number"}));
 }
@@ -780,16 +780,25 @@ TEST(ValidateFinite, ProfileLengthsAFloatCannotHold) {
 }
 
 TEST(ValidateFinite, AtmosphereThinnerThanTheFloatRadiiResolve) {
+  // The float step of 1e8 m is 8 m: at least 1024 steps, 8192 m.
   AtmosphereParams p = earth_preset();
   p.bottom_radius_m = 1e8;
-  p.top_radius_m = 1e8 + 1.0;
-  EXPECT_TRUE(HasProblem(p, {"top_radius_m = 100000001: an atmosphere 1 m thick is 0 m thick in "
-                             "single precision",
-                             "a float's spacing at bottom_radius_m = 100000000 is 8 m",
-                             "at least 24 m on this planet"}));
-  // On Earth's radius the spacing is 0.5 m: a 1 m atmosphere is exact.
+  p.top_radius_m = 1e8 + 8191.0;
+  EXPECT_TRUE(HasProblem(p, {"top_radius_m = 100008191: out of range",
+                             "[bottom_radius_m + 8192, bottom_radius_m + 1e7] m",
+                             "(an atmosphere 8192 m (on this planet: 1024 of the float path's 8 m "
+                             "steps of its radius) to 1e7 m thick)"}));
+  p.top_radius_m = 1e8 + 8192.0;
+  EXPECT_TRUE(validate(p).ok()) << validate(p).message();
+  // On Earth's radius the step is 0.5 m: 512 m; on a 1 km planet 6.1e-5 m, so
+  // the envelope's 1 m holds.
   p.bottom_radius_m = 6360e3;
-  p.top_radius_m = 6360e3 + 1.0;
+  p.top_radius_m = 6360e3 + 512.0;
+  EXPECT_TRUE(validate(p).ok()) << validate(p).message();
+  p.top_radius_m = 6360e3 + 511.0;
+  EXPECT_TRUE(HasProblem(p, {"top_radius_m = 6360511", "[bottom_radius_m + 512,"}));
+  p.bottom_radius_m = 1e3;
+  p.top_radius_m = 1e3 + 1.0;
   EXPECT_TRUE(validate(p).ok()) << validate(p).message();
 }
 

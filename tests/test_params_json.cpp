@@ -352,7 +352,7 @@ TEST(ParamsJsonErrors, ValuesAreValidatedAfterParsing) {
   EXPECT_TRUE(
       FailsWith(R"({"bottom_radius_m": 6360000, "top_radius_m": 6000000})",
                 {"top_radius_m = 6000000",
-                 "[bottom_radius_m + 1, bottom_radius_m + 1e7] m = [6360001, 16360000] m"}));
+                 "[bottom_radius_m + 512, bottom_radius_m + 1e7] m = [6360512, 16360000] m"}));
   EXPECT_TRUE(FailsWith(Doc(R"("mie": {"scattering_per_m": 3e-6, "extinction_per_m": 2e-6,
       "density": {"type": "constant"}, "phase": {"g": 0.8}})"),
                         {"mie.scattering_per_m = 3e-06", "mie.extinction_per_m = 2e-06"}));
@@ -754,7 +754,7 @@ AtmosphereParams EveryKind() {
   p.solar_irradiance = SpectrumSpec::constant(1.8);
   p.sun_angular_radius_rad = 0.01;
   p.bottom_radius_m = 3389.5e3;
-  p.top_radius_m = 3389.5e3 + 10.0 / 3.0;
+  p.top_radius_m = 3389.5e3 + 1000.0 / 3.0;
   return p;
 }
 

@@ -6,7 +6,6 @@
 #include "atmosphere/params.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -490,37 +489,23 @@ Status validate(const AtmosphereParams& params) {
   bool top_ok = false;
   if (bottom_ok) {
     const double bottom = params.bottom_radius_m;
+    // The thinnest atmosphere depends on the planet: the float path rounds
+    // altitudes to a step of the radius (envelope.h).
+    const double thinnest = envelope::min_thickness_m(bottom);
+    const std::string thinnest_text =
+        thinnest > envelope::kMinThicknessM
+            ? number(thinnest) +
+                  " m (on this planet: " + limit(envelope::kMinThicknessInFloatSteps) +
+                  " of the float path's " + limit(envelope::float_radius_step_m(bottom)) +
+                  " m steps of its radius)"
+            : limit(envelope::kMinThicknessM) + " m";
     top_ok = problems.number_in(
         "top_radius_m", params.top_radius_m,
-        {bottom + envelope::kMinThicknessM, true, bottom + envelope::kMaxThicknessM, true,
-         "[bottom_radius_m + " + limit(envelope::kMinThicknessM) + ", bottom_radius_m + " +
-             limit(envelope::kMaxThicknessM) + "] m = [" +
-             number(bottom + envelope::kMinThicknessM) + ", " +
-             number(bottom + envelope::kMaxThicknessM) + "] m (an atmosphere " +
-             limit(envelope::kMinThicknessM) + " to " + limit(envelope::kMaxThicknessM) +
-             " m thick)"});
-    // The float path holds the radii as floats (24 bits: a spacing of 2^-23 of
-    // the radius, 8 m at 1e8 m) and takes the thickness as their difference:
-    // where it differs from the double one by more than half (0 where both
-    // round to one float, and h / thickness is NaN), the GPU renders another
-    // atmosphere. Three spacings are always enough (the top's spacing is at
-    // most twice the bottom's); on Earth's radius 1 m is.
-    const double thickness = params.top_radius_m - bottom;
-    const double float_thickness = static_cast<double>(static_cast<float>(params.top_radius_m)) -
-                                   static_cast<double>(static_cast<float>(bottom));
-    if (top_ok && std::abs(float_thickness - thickness) > 0.5 * thickness) {
-      const double spacing =
-          std::ldexp(1.0, std::ilogb(static_cast<float>(bottom)) - (FLT_MANT_DIG - 1));
-      problems.add("top_radius_m = " + number(params.top_radius_m) + ": an atmosphere " +
-                   number(thickness) + " m thick is " + number(float_thickness) +
-                   " m thick in single precision (the GPU's; a float's spacing at "
-                   "bottom_radius_m = " +
-                   number(bottom) + " is " + limit(spacing) +
-                   " m); valid range: a thickness within half of its float value, e.g. at "
-                   "least " +
-                   limit(3.0 * spacing) + " m on this planet");
-      top_ok = false;
-    }
+        {bottom + thinnest, true, bottom + envelope::kMaxThicknessM, true,
+         "[bottom_radius_m + " + number(thinnest) + ", bottom_radius_m + " +
+             limit(envelope::kMaxThicknessM) + "] m = [" + number(bottom + thinnest) + ", " +
+             number(bottom + envelope::kMaxThicknessM) + "] m (an atmosphere " + thinnest_text +
+             " to " + limit(envelope::kMaxThicknessM) + " m thick)"});
   } else {
     problems.number_in("top_radius_m", params.top_radius_m,
                        {0.0, false, kInf, false, "(bottom_radius_m, bottom_radius_m + 1e7] m"});

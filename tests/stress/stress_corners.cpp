@@ -17,23 +17,23 @@ const std::vector<AtmosphereCorner>& atmosphere_corners() {
       {"earth_g_backward", kEarthR, kEarthH, 1.0, -kMaxAbsG, false},
       {"earth_g_forward", kEarthR, kEarthH, 1.0, kMaxAbsG, true},
       {"earth_g_zero", kEarthR, kEarthH, 1.0, 0.0, false},
-      {"earth_thinnest", kEarthR, thinnest_atmosphere_m(kEarthR), 1.0, 0.8, false},
+      {"earth_thinnest", kEarthR, envelope::min_thickness_m(kEarthR), 1.0, 0.8, false},
       {"earth_thickest", kEarthR, kMaxThicknessM, 1.0, 0.8, false},
       {"tiny_planet", kMinBottomRadiusM, kEarthH, 1.0, 0.8, false},
-      {"tiny_planet_thinnest", kMinBottomRadiusM, thinnest_atmosphere_m(kMinBottomRadiusM), 1.0,
+      {"tiny_planet_thinnest", kMinBottomRadiusM, envelope::min_thickness_m(kMinBottomRadiusM), 1.0,
        0.8, false},
       {"tiny_planet_thickest", kMinBottomRadiusM, kMaxThicknessM, 1.0, 0.8, true},
       {"huge_planet", kMaxBottomRadiusM, kEarthH, 1.0, 0.8, false},
-      {"huge_planet_thinnest", kMaxBottomRadiusM, thinnest_atmosphere_m(kMaxBottomRadiusM), 1.0,
+      {"huge_planet_thinnest", kMaxBottomRadiusM, envelope::min_thickness_m(kMaxBottomRadiusM), 1.0,
        0.8, true},
       {"huge_planet_thickest", kMaxBottomRadiusM, kMaxThicknessM, 1.0, 0.8, false},
       // Combinations of the extremes.
       {"tiny_thickest_dense_forward", kMinBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxAbsG,
        true},
-      {"tiny_thinnest_sparse_backward", kMinBottomRadiusM, thinnest_atmosphere_m(kMinBottomRadiusM),
-       kMinDensityScale, -kMaxAbsG, false},
-      {"huge_thinnest_dense_backward", kMaxBottomRadiusM, thinnest_atmosphere_m(kMaxBottomRadiusM),
-       kMaxDensityScale, -kMaxAbsG, true},
+      {"tiny_thinnest_sparse_backward", kMinBottomRadiusM,
+       envelope::min_thickness_m(kMinBottomRadiusM), kMinDensityScale, -kMaxAbsG, false},
+      {"huge_thinnest_dense_backward", kMaxBottomRadiusM,
+       envelope::min_thickness_m(kMaxBottomRadiusM), kMaxDensityScale, -kMaxAbsG, true},
       {"huge_thickest_dense_forward", kMaxBottomRadiusM, kMaxThicknessM, kMaxDensityScale, kMaxAbsG,
        false},
       {"huge_thickest_sparse", kMaxBottomRadiusM, kMaxThicknessM, kMinDensityScale, 0.8, false},
@@ -47,12 +47,6 @@ std::vector<const AtmosphereCorner*> selected_corners() {
     if (stress_scale().full || c.quick) out.push_back(&c);
   }
   return out;
-}
-
-double thinnest_atmosphere_m(double bottom_radius_m) {
-  const float radius = static_cast<float>(bottom_radius_m);
-  const double spacing = static_cast<double>(std::nextafter(radius, 2.0f * radius) - radius);
-  return std::fmax(kMinThicknessM, 3.0 * spacing);
 }
 
 AtmosphereParams make_params(const AtmosphereCorner& corner) {
@@ -74,7 +68,7 @@ std::vector<AltitudeCorner> altitude_corners(const AtmosphereCorner& corner) {
           {"inside", 0.5 * h},
           {"top", h},
           {"above_top", 1.5 * h},
-          {"far_above", 100.0 * (corner.bottom_radius_m + h)},
+          {"far_above", std::fmin(100.0 * (corner.bottom_radius_m + h), kMaxCameraAltitudeM)},
           {"highest", kMaxCameraAltitudeM}};
 }
 

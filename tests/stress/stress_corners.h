@@ -41,12 +41,6 @@ const std::vector<AtmosphereCorner>& atmosphere_corners();
 // The corners of the quick subset, or all of them in the full suite.
 std::vector<const AtmosphereCorner*> selected_corners();
 
-// The thinnest atmosphere the envelope accepts on a planet of `bottom_radius_m`:
-// kMinThicknessM, or where the float radii cannot resolve that, three float
-// spacings of the radius (validate() accepts a thickness within half of its
-// float value; docs/stability.md). StressCorners.AreInsideTheEnvelope checks
-// that every corner passes validate().
-double thinnest_atmosphere_m(double bottom_radius_m);
 AtmosphereParams make_params(const AtmosphereCorner& corner);
 
 // Camera altitudes (m above the ground) for an atmosphere: exactly on the

@@ -151,20 +151,18 @@ std::uint64_t float_ray_count(const AtmosphereCorner& corner) {
 }
 
 // Every corner is inside the envelope validate() enforces (so what the suite
-// renders is what a user may ask for), and the thinnest atmosphere on the
-// largest planet is the thinnest there: 1 m is rejected, since its float radii
-// are one float apart.
+// renders is what a user may ask for), and the thinnest corners are the
+// thinnest there: a step thinner is rejected.
 TEST(StressCorners, AreInsideTheEnvelope) {
   for (const AtmosphereCorner& corner : atmosphere_corners()) {
     const Status status = validate(make_params(corner));
     EXPECT_TRUE(status.ok()) << corner.name << ": " << status.message();
+    if (corner.thickness_m == envelope::min_thickness_m(corner.bottom_radius_m)) {
+      AtmosphereCorner thinner = corner;
+      thinner.thickness_m = corner.thickness_m * (1.0 - 1e-9);
+      EXPECT_FALSE(validate(make_params(thinner)).ok()) << corner.name;
+    }
   }
-  AtmosphereCorner too_thin = atmosphere_corners().front();
-  too_thin.bottom_radius_m = kMaxBottomRadiusM;
-  too_thin.thickness_m = kMinThicknessM;
-  EXPECT_FALSE(validate(make_params(too_thin)).ok());
-  EXPECT_EQ(thinnest_atmosphere_m(kMaxBottomRadiusM), 24.0);  // 3 float spacings of 8 m
-  EXPECT_EQ(thinnest_atmosphere_m(6360e3), kMinThicknessM);
 }
 
 // The split between the quick subset and the full suite: the full suite runs

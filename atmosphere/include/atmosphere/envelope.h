@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cfloat>
+#include <cmath>
 
 namespace atmosphere::envelope {
 
@@ -26,6 +27,27 @@ constexpr double kMaxBottomRadiusM = 1e8;
 // Atmosphere thickness (top_radius_m - bottom_radius_m), m: 1 m to 1e7 m.
 constexpr double kMinThicknessM = 1.0;
 constexpr double kMaxThicknessM = 1e7;
+// The float path holds radii as floats, whose spacing is 2^-23 of the radius
+// (0.5 m at Earth's, 8 m at 1e8 m): every altitude it forms is rounded to that
+// step. An atmosphere must be at least this many steps thick, so that the
+// rounding is at most 1/2048 of its thickness, far below a transmittance
+// table row (1/64 of its range) and the quadratures' spacing. Fewer steps
+// stay finite down to about 2, but altitudes take a handful of values there and
+// the table's transmittance rises along rays (tests/stress: 3 steps on Earth,
+// a 1.5 m atmosphere, rise 3.5e-3; 1024 steps: none).
+constexpr double kMinThicknessInFloatSteps = 1024.0;
+
+// The float step of the radius `radius_m`, m: 2^-23 of its power of two.
+inline double float_radius_step_m(double radius_m) {
+  return std::ldexp(1.0, std::ilogb(static_cast<float>(radius_m)) - (FLT_MANT_DIG - 1));
+}
+// The thinnest atmosphere a planet of `bottom_radius_m` may have, m:
+// kMinThicknessM, or kMinThicknessInFloatSteps float steps of its radius where
+// that is more (from a radius of 2^14 m on: 512 m on Earth, 8192 m at 1e8 m).
+inline double min_thickness_m(double bottom_radius_m) {
+  return std::fmax(kMinThicknessM,
+                   kMinThicknessInFloatSteps * float_radius_step_m(bottom_radius_m));
+}
 
 // --- Density profiles ----------------------------------------------------------
 
