@@ -39,6 +39,7 @@ if(ATMOSPHERE_BUILD_HEADLESS)
 endif()
 
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(atmosphere)

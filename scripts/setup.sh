@@ -4,6 +4,8 @@
 # configures and builds Release on every core. Idempotent: a second run installs
 # nothing and rebuilds only what changed.
 #   scripts/setup.sh BUILD_DIR [TARGET...]   (no target: build everything)
+# ATMOSPHERE_SETUP_INSTALL_ONLY=1: install, then stop (for scripts that configure
+# their own build, e.g. tests/sanitize.sh, tests/fuzz/run_fuzzer.sh).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -43,5 +45,6 @@ if ((${#missing[@]})); then
   "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
+[ "${ATMOSPHERE_SETUP_INSTALL_ONLY:-}" = 1 ] && exit 0
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)" "${targets[@]}"

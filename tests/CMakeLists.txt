@@ -79,6 +79,7 @@ if(TARGET test_version)
 endif()
 
 add_subdirectory(benchmarks)
+add_subdirectory(fuzz)
 add_subdirectory(package)
 
 # Formatting is part of the tests where clang-format is installed.
