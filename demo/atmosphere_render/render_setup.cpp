@@ -4,8 +4,10 @@
 #include <iterator>
 #include <memory>
 
+#include "atmosphere/envelope.h"
 #include "atmosphere/environment_map.h"
 #include "atmosphere/quality_presets.h"
+#include "atmosphere/text_input.h"
 #include "atmosphere/units.h"
 #include "demo_scene.h"
 #include "environment_output.h"
@@ -69,7 +71,7 @@ bool camera_default_size(const std::string& camera, Size* size) {
 }
 
 Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames names,
-                                      bool build_scene) {
+                                      const Backend& backend, bool build_scene) {
   const auto name = [names](const Name& n) {
     return std::string(names == SettingNames::kFlags ? n.flag : n.field);
   };
@@ -80,7 +82,7 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   const std::string camera_name = !s.camera.empty() ? s.camera : demo ? "perspective" : "fisheye";
   const CameraChoice* camera = find_camera(camera_name);
   if (camera == nullptr) {
-    return Error{name(kCamera) + ": unknown camera '" + camera_name +
+    return Error{name(kCamera) + ": unknown camera '" + atmosphere::excerpt(camera_name) +
                  "'; valid: " + camera_names()};
   }
   if (demo && camera->model != CameraModel::kPerspective) {
@@ -103,7 +105,8 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   for (const Status& st : {
            check_range(name(kSunElevation), s.sun_elevation_deg, -90.0, 90.0, "degrees"),
            check_range(name(kSunAzimuth), s.sun_azimuth_deg, -360.0, 360.0, "degrees"),
-           check_range(name(kAltitude), s.altitude_m, 0.0, 1.0e9, "m"),
+           check_range(name(kAltitude), s.altitude_m, atmosphere::envelope::kMinCameraAltitudeM,
+                       atmosphere::envelope::kMaxCameraAltitudeM, "m"),
            check_range(name(kYaw), s.yaw_deg, -360.0, 360.0, "degrees"),
            check_range(name(kPitch), s.pitch_deg, -90.0, 90.0, "degrees"),
            check_positive(name(kExposure), s.exposure, "exposure in cd^-1 m^2"),
@@ -122,9 +125,10 @@ Result<PreparedRender> prepare_render(const RenderSettings& s, SettingNames name
   options.sun_disk = s.sun_disk;
   options.scattering_orders = s.scattering_orders;
   if (s.wavelengths) {
-    const Status st = check_int_range(name(kWavelengths), *s.wavelengths, 1, kMaxWavelengthCount);
+    const Status st =
+        check_int_range(name(kWavelengths), *s.wavelengths, 1, backend.max_wavelengths());
     if (!st) return Error{st.message()};
-    options.wavelengths = s.wavelengths;
+    options.wavelengths = static_cast<int>(*s.wavelengths);
   }
   if (s.quality) {
     // A preset's name, or a configuration as `bench` names it (key=value ...).
