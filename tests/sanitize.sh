@@ -20,7 +20,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DATMOSPHERE_SANITIZE=ON >/dev/null
 # What the tests run: the test executables, the fuzz corpus replays and the tools
-# the CLI tests drive; not the benchmarks.
+# the CLI tests drive; not the benchmarks. (Every test executable, even those of
+# labels left out below: one that is not built has a failing *_NOT_BUILT test.)
 mapfile -t targets < <(cmake --build "$build" --target help |
   sed -n 's/^\.\.\. \(test_[A-Za-z0-9_]*\|fuzz_replay_[A-Za-z0-9_]*\|atmosphere-render\|atmosphere-demo\)$/\1/p' |
   grep -v '^test_support$' | sort -u)
