@@ -83,6 +83,7 @@ if(TARGET test_version)
 endif()
 
 add_subdirectory(benchmarks)
+add_subdirectory(fuzz)
 add_subdirectory(package)
 add_subdirectory(stress)
 
