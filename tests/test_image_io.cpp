@@ -26,6 +26,7 @@
 
 #include "atmosphere/colour.h"
 #include "atmosphere/image_io.h"
+#include "headless/image_io_internal.h"
 
 namespace atmosphere {
 namespace {
@@ -145,6 +146,28 @@ TEST(ImageIo, ReadsBigEndianAndGreyPfm) {
   ASSERT_TRUE(read.ok()) << read.message();
   EXPECT_EQ(read->at(0, 0), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f));
   EXPECT_EQ(read->at(1, 0), glm::vec4(-2.0f, -2.0f, -2.0f, 1.0f));
+}
+
+// Reading an image is bounded as a parameter file is (item 3 of issue 11):
+// stopped as soon as the limit is passed, on a device too.
+TEST(ImageIo, ReadingIsBoundedWhileReading) {
+  constexpr std::size_t kLimit = std::size_t{4} << 20;
+  const auto zero = image_io_detail::read_whole_file("/dev/zero", kLimit);
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(zero.message().find("cannot read '/dev/zero': larger than the limit of 4194304 bytes "
+                                "for an image file (read 5242880 bytes before stopping)"),
+            std::string::npos)
+      << zero.message();
+  const std::string path = test_dir() + "/limit.bin";
+  write_bytes(path, std::string(kLimit, 'x'));
+  const auto at_limit = image_io_detail::read_whole_file(path, kLimit);
+  ASSERT_TRUE(at_limit.ok()) << at_limit.message();
+  EXPECT_EQ(at_limit->size(), kLimit);
+  // A regular file over the limit is refused from its size, unread.
+  const auto over = image_io_detail::read_whole_file(path, kLimit - 1);
+  ASSERT_FALSE(over.ok());
+  EXPECT_NE(over.message().find("(read 0 bytes before stopping)"), std::string::npos)
+      << over.message();
 }
 
 TEST(ImageIo, RejectsBadPfm) {

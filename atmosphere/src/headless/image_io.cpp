@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <limits>
 
 #pragma GCC diagnostic push
@@ -32,6 +32,7 @@
 #include <stb_image.h>
 #pragma GCC diagnostic pop
 
+#include "atmosphere/text_input.h"
 #include "headless/image_io_internal.h"
 
 namespace atmosphere {
@@ -51,13 +52,30 @@ __attribute__((noinline)) void append_to_bytes(void* context, void* data, int si
 
 namespace image_io_detail {
 
-Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path) {
+Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path, std::size_t max_bytes) {
+  const auto too_large = [&](std::size_t read) {
+    return Error{"cannot read '" + excerpt(path) + "': larger than the limit of " +
+                 std::to_string(max_bytes) + " bytes for an image file (read " +
+                 std::to_string(read) + " bytes before stopping)"};
+  };
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes) return too_large(0);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return Error{"cannot read '" + path + "': " + std::strerror(errno)};
   }
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes;
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  while (in) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + kChunk);
+    in.read(reinterpret_cast<char*>(bytes.data() + at), static_cast<std::streamsize>(kChunk));
+    bytes.resize(at + static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > max_bytes) return too_large(bytes.size());
+  }
   if (in.bad()) return Error{"cannot read '" + path + "': read error"};
   return bytes;
 }

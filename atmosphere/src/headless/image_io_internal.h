@@ -15,8 +15,16 @@ namespace atmosphere::image_io_detail {
 // The largest image side accepted when reading (guards against absurd headers).
 constexpr long kMaxSide = 1 << 16;
 
-// The whole file, or an error naming it.
-Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path);
+// The most bytes an image file may have: stb and OpenEXR decode from memory
+// sized by an int, 2^31 - 1 bytes (a 16384 x 16384 RGB float PFM is 3.2 GB and
+// beyond it; 8192 x 8192 fits).
+constexpr std::size_t kMaxImageFileBytes = 0x7fffffff;
+
+// The whole file, or an error naming it: read in chunks and stopped as soon as
+// it exceeds `max_bytes`, so that a FIFO or a device (/dev/zero) is bounded
+// too.
+Result<std::vector<std::uint8_t>> read_whole_file(const std::string& path,
+                                                  std::size_t max_bytes = kMaxImageFileBytes);
 
 // An error naming `path` unless the image is non-empty and holds width * height
 // pixels.
