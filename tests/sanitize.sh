@@ -53,5 +53,13 @@ slow+='|CliBench\.QuickWritesEveryFileWithTheDocumentedKeys$'
 slow+='|Twilight\.SunFromMinus8To2DegreesAndViewsAroundTheHorizon$'
 slow+='|MultipleScatteringReferences\.PathTracerAndSuccessiveOrdersAgreeOrderByOrder$'
 slow+='|GpuContinuity\.)'
+# atmosphere-demo opens a GLX window (xvfb): X11's and Mesa's GLX/DRI libraries
+# leak allocations whose stacks LeakSanitizer cannot unwind (every frame but
+# libasan's own is lost), so no suppression can name them. Its tests run in a
+# second pass with ASan and UBSan but without leak checking.
+demo='^(CliDemo\.|CliOutput\.DemoRefusesAReadOnlyScreenshot$)'
 cd "$build"
-ctest --output-on-failure --parallel "$(nproc)" -LE '^(format|package|stress)$' -E "$slow" "$@"
+ctest --output-on-failure --parallel "$(nproc)" -LE '^(format|package|stress)$' \
+  -E "$slow|$demo" "$@"
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+  ctest --output-on-failure --parallel "$(nproc)" -LE '^(format|package|stress)$' -R "$demo" "$@"

@@ -180,6 +180,9 @@ TEST_F(CliRender, UsageErrorsExitWith2AndWriteNothing) {
       {"--sun-elevation nan" + o, "--sun-elevation"},
       {"--fov 0 --camera perspective" + o, "--fov"},
       {"--altitude -1" + o, "--altitude"},
+      // The rejected value with the digits that tell it from the limit.
+      {"--altitude 1.0000001e9" + o,
+       "--altitude: 1.0000001e+09 is out of range; valid: [0, 1e+09] m"},
       {"--exposure 0" + o, "--exposure"},
       {"--backend reference --view-samples 0" + o, "--view-samples"},
       {"--preset earth --params x.json" + o, "--params"},

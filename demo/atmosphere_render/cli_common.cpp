@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -217,10 +218,28 @@ Result<glm::dvec3> parse_linear_srgb(const std::string& text, const std::string&
   return glm::dvec3(values[0], values[1], values[2]);
 }
 
+namespace {
+
+// A rejected value as the user gave it: the fewest significant digits (from
+// format_number's 6) that read back to the same double, so that 1.0000001e9
+// is not shown as the 1e+09 it was compared with.
+std::string rejected_number(double value) {
+  for (int digits = 6; digits < 17; ++digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    if (std::strtod(text, nullptr) == value) return text;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+}  // namespace
+
 Status check_range(const std::string& flag, double value, double lo, double hi,
                    const std::string& unit) {
   if (!std::isfinite(value) || value < lo || value > hi) {
-    return Error{flag + ": " + format_number(value) + " is out of range; valid: [" +
+    return Error{flag + ": " + rejected_number(value) + " is out of range; valid: [" +
                  format_number(lo) + ", " + format_number(hi) + "] " + unit};
   }
   return Status::ok_status();
@@ -228,8 +247,8 @@ Status check_range(const std::string& flag, double value, double lo, double hi,
 
 Status check_positive(const std::string& flag, double value, const std::string& unit) {
   if (!std::isfinite(value) || value <= 0.0) {
-    return Error{flag + ": " + format_number(value) + " is out of range; valid: a finite " + unit +
-                 " > 0"};
+    return Error{flag + ": " + rejected_number(value) + " is out of range; valid: a finite " +
+                 unit + " > 0"};
   }
   return Status::ok_status();
 }
