@@ -2,8 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -220,18 +220,13 @@ Result<glm::dvec3> parse_linear_srgb(const std::string& text, const std::string&
 
 namespace {
 
-// A rejected value as the user gave it: the fewest significant digits (from
-// format_number's 6) that read back to the same double, so that 1.0000001e9
-// is not shown as the 1e+09 it was compared with.
+// A rejected value as the user gave it: the shortest text that reads back to
+// the same double, in format_number's style, so that 1.0000001e9 is not shown
+// as the 1e+09 it was compared with.
 std::string rejected_number(double value) {
-  for (int digits = 6; digits < 17; ++digits) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value) return text;
-  }
   char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
+  const auto end = std::to_chars(text, text + sizeof text, value, std::chars_format::general);
+  return std::string(text, end.ptr);
 }
 
 }  // namespace
